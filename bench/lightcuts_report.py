@@ -4,6 +4,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402,F401
 import numpy as np  # noqa: E402
 
 from lightcuts_tools import srgb_u8  # noqa: E402
@@ -48,11 +49,13 @@ def plot_time_vs_error(res, path):
     for ax, name in zip(axes, ("mean", "99th percentile")):
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.xaxis.set_major_formatter(matplotlib.ticker.PercentFormatter(1.0, decimals=1))
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_xlabel(f"{name} of per-pixel relative luminance error vs vpl")
         ax.set_ylabel("render time [s]")
         ax.grid(True, which="both", alpha=0.3)
     axes[1].axvline(0.02, color="gray", ls=":", lw=1)
-    axes[0].legend(fontsize=7, loc="center right")
+    axes[0].legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, 0.88))
     fig.suptitle(f"Lightcuts time vs error, maxerror labelled; {px[1] - px[0]}x{px[3] - px[2]} crop of "
                  f"{res['config']['res']}x{res['config']['res']}, {res['config']['vpls']} VPLs, 1 spp", fontsize=10)
     fig.tight_layout()
@@ -197,6 +200,10 @@ def targets(res):
                "; fastest maxerror that keeps 99 % within 2 %: " +
                ", ".join(f"{r['maxerror']:g} ({r['speedup_render']:.1f}x)"
                          for r in sorted(meeting, key=lambda r: -r["speedup_render"])[:1]))
+        sr, sc_ = d["speedup_render"], d["speedup_cpu"]
+        if max(sr, sc_) > 1.25 * min(sr, sc_):
+            alt += ("; the wall-clock and CPU-time speed-ups differ because the two renders got different shares "
+                    "of the shared cores (see the load averages in the JSON); the CPU-time ratio is the steadier")
         rows.append((f"lightcuts >= {TARGET_SPEEDUP:g}x faster than vpl with >= 99 % of pixels within 2 % "
                      f"({key}, maxerror {res['default_maxerror']})",
                      f"{d['speedup_render']:.1f}x faster (CPU time: {d['speedup_cpu']:.1f}x), "
@@ -341,8 +348,8 @@ def section_bias(res):
             f"with {res['config']['vpls']} VPLs at 1 spp. Pixels of the directly visible light (a channel above 2, "
             "grown by 2 pixels) are left out. +- is one standard deviation of the path image's mean from its "
             "noise (spread of 8x8-block means of seed 1 - seed 2). The block columns compare 8x8-block mean "
-            "luminances: where the VPL image is too dark or too bright (clamping by mindist loses energy in "
-            "corners and contact regions; VPL splotches add some elsewhere).\n\n"
+            "luminances (negative: the VPL image is darker there); section 2b splits the difference by path "
+            "depth.\n\n"
             + table(["scene", "image", "time [s]", "path mean RGB", "image mean RGB", "rel. diff RGB",
                      "rel. diff luminance", "mean abs block diff", "block diff 10th / 90th pct",
                      "masked px"], rows)
@@ -420,9 +427,9 @@ def section_scaling(res):
                       f"(shading only {by_n[n6]['shading_seconds'] / by_n[n4]['shading_seconds']:.2f}x, "
                       f"CPU time {by_n[n6]['cpu_seconds'] / by_n[n4]['cpu_seconds']:.2f}x)")
     return ("## 4. Scaling with the number of VPLs (Cornell box)\n\n"
-            f"Whole image at {s['res']}x{s['res']}, 1 spp, maxerror {res['default_maxerror']}. vpl only at the "
-            "small counts (brute force grows linearly: about 10x per decade). VPL counts are the budgets; "
-            "`vpl_count` reports the VPLs made.\n\n"
+            f"Whole image at {s['res']}x{s['res']}, 1 spp, maxerror {res['default_maxerror']}; vpl only at the "
+            "small counts, where it finishes in reasonable time. The VPL column is `vpl_count`, the VPLs made for "
+            "the budgets 1e3 ... 1e6.\n\n"
             + table(["VPLs", "lightcuts render [s]", "without VPL gen. + build [s]", "CPU [s]", "mean cut",
                      "shadow rays / point", "VPL gen. [s]", "tree build [s]", "tree MiB", "bytes / light",
                      "all runs [s]", "vpl render [s]", "speed-up", "within 2 %", "mean rel. err"], rows)
@@ -473,8 +480,11 @@ def observations(res):
         if a.get("share_at_maxcutsize"):
             out.append(f"- {key}: {pct(a['share_at_maxcutsize'], 1)} of the crop's pixels stopped at maxcutsize "
                        f"{res['config'].get('maxcutsize', 1000)}; they hold "
-                       f"{pct(a['share_of_over_2pct_at_maxcutsize'], 1)} of the pixels over 2 % (shadowed points: "
-                       "the bounds ignore visibility, so the error criterion cannot be met there).")
+                       f"{pct(a['share_of_over_2pct_at_maxcutsize'], 1)} of the pixels over 2 % (mostly shadowed "
+                       "floor: the error bounds take every cluster as visible, as in Walter et al. 2005, so a point "
+                       "that sees few of its VPLs needs a very large cut); over the whole "
+                       f"{sc['full']['res']}x{sc['full']['res']} image {pct(sc['full'].get('share_at_maxcutsize'), 1)}"
+                       " of the pixels stop at maxcutsize.")
         bd = sc.get("bias_by_depth")
         if bd and len(bd["rows"]) >= 2:
             r1, r2 = bd["rows"][0], bd["rows"][1]
