@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <queue>
+#include <vector>
 
+#include "bounds/fast_bounds.h"
 #include "bounds/material_bounds.h"
 #include "integrator/vpl_generator.h"
 
@@ -58,24 +59,42 @@ float clusterErrorBound(const ClusterInfo& c, VPLKind kind, const ShadingPoint& 
         DirectionCone incident{s.frame().toLocal(-c.cone.axis), c.cone.cosHalfAngle > -1 ? c.cone.cosHalfAngle - 1e-6f : -1.f};
         return materialBound(s.lobes(), s.woLocal(), incident) * intensity;
     }
-    Bounds3 fromLights = vectorsToPoint(c.box, sp.p);  // p - y
+    // The float fast paths of bounds/fast_bounds.h: never below the exact double bounds, a few 1e-6 above.
+    Bounds3 fromLights = vectorsToPointFast(c.box, sp.p);  // p - y
+    CosineBox cosines(fromLights);
     float g;
     switch (kind) {
-        case VPLKind::Omni: g = omniBound(fromLights, minDist2); break;
-        case VPLKind::Oriented: g = orientedBound(fromLights, c.cone, minDist2); break;
-        default: {
+        case VPLKind::Omni: g = 1; break;
+        case VPLKind::Oriented: g = cosineBoundConeFast(cosines, c.cone); break;
+        default:
             // Spot: emission <= 1 inside the cone of emission cones, 0 outside.
-            bool reachable = cosineBound(fromLights, c.cone.axis) > c.cone.cosHalfAngle || c.cone.cosHalfAngle <= -1;
-            g = reachable ? omniBound(fromLights, minDist2) : 0.f;
-        }
+            g = (c.cone.cosHalfAngle <= -1 || cosines.maxCos(c.cone.axis) >= c.cone.cosHalfAngle) ? 1.f
+                                                                                                             : 0.f;
     }
     if (g == 0) return 0.f;
-    Bounds3 toLights(-fromLights.pMax, -fromLights.pMin);  // y - p
-    // Diffuse-only surfaces: the cheap bounding box of the rotated box is tight enough; glossy lobes use the
-    // exact rotated box (bounds/README.md: up to 20x tighter at the 90th percentile).
-    float m = s.lobes().isDiffuseOnly() ? materialBoundBox(s.lobes(), s.woLocal(), boxToFrame(toLights, s.frame()))
-                                        : materialBoundBox(s.lobes(), s.woLocal(), toLights, s.frame());
-    return m * g * intensity;
+    float d2 = std::max(minSquaredLengthFast(fromLights), minDist2);
+    if (!(d2 > 0)) return kInfinity;
+    const MaterialLobes& lobes = s.lobes();
+    float m;
+    if (lobes.isDiffuseOnly()) {
+        // Lambertian: rho / pi times the largest cosine between the shading normal (on wo's side for the
+        // reflection, the other side for the transmission) and the directions y - p = -(p - y).
+        float woZ = s.woLocal().z;
+        if (woZ == 0) return 0.f;  // the host's BSDFs are 0 for grazing wo
+        Vec3 n = woZ > 0 ? s.frame().z : -s.frame().z;
+        m = 0;
+        if (lobes.diffuseReflectance > 0)
+            m += lobes.diffuseReflectance * kInvPi * std::max(0.f, cosines.maxCos(-n));
+        if (lobes.diffuseTransmittance > 0)
+            m += lobes.diffuseTransmittance * kInvPi * std::max(0.f, cosines.maxCos(n));
+    } else {
+        // Glossy lobes: the exact bound over the rotated box (bounds/README.md: up to 20x tighter at the 90th
+        // percentile than bounding the rotated box first).
+        Bounds3 toLights(-fromLights.pMax, -fromLights.pMin);
+        m = materialBoundBox(lobes, s.woLocal(), toLights, s.frame());
+    }
+    // 1e-5 relative covers the float rounding of the products.
+    return m * g / d2 * intensity * (1 + 1e-5f);
 }
 
 namespace {
@@ -91,7 +110,13 @@ struct CutNode {
 
 RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     CutStats st;
-    std::priority_queue<CutNode> heap;
+    // The max-heap of the cut's inner nodes, reusing its storage across shading points of a thread.
+    thread_local std::vector<CutNode> heap;
+    heap.clear();
+    auto push = [&](const CutNode& n) {
+        heap.push_back(n);
+        std::push_heap(heap.begin(), heap.end());
+    };
     RGB total(0.f);
     float minDist2 = vpls_.minDist2;
     // The representative's unshadowed M G I and its visibility (one shadow ray).
@@ -114,28 +139,26 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         if (isLeaf(ref))
             st.cutSize++;
         else
-            heap.push({bound, ref, uint8_t(kind), est, mgv});
+            push({bound, ref, uint8_t(kind), est, mgv});
     };
     for (int k = 0; k < kVPLKindCount; ++k) {
         const LightTree& t = forest_.trees[size_t(k)];
         if (!t.empty()) consider(t.root(), VPLKind(k), t, nullptr, 0);
     }
     while (!heap.empty()) {
-        const CutNode& top = heap.top();
+        const CutNode& top = heap.front();
         float threshold = settings_.maxError * std::max(total.luminance(), absoluteFloor_);
         if (top.bound <= threshold || st.cutSize + int(heap.size()) >= settings_.maxCutSize) break;
         CutNode n = top;
-        heap.pop();
+        std::pop_heap(heap.begin(), heap.end());
+        heap.pop_back();
         total -= n.estimate;
         const LightTree& t = forest_.trees[n.kind];
         const LightTreeNode& node = t.node(n.ref);
         for (uint32_t child : node.child) consider(child, VPLKind(n.kind), t, &n.mgv, node.representative);
     }
     st.cutSize += int(heap.size());
-    while (!heap.empty()) {
-        st.errorBound += heap.top().bound;
-        heap.pop();
-    }
+    for (const CutNode& n : heap) st.errorBound += n.bound;
     // Refinement subtracts and re-adds estimates: clamp the rounding residue.
     total = RGB(std::max(0.f, total.r), std::max(0.f, total.g), std::max(0.f, total.b));
     st.estimate = total.luminance();
