@@ -47,18 +47,20 @@ MODES = {
         "res": 512, "vpls": 100000, "crop": 96, "maxerrors": [0.005, 0.01, 0.02, 0.05],
         "bias_res": 128, "path_spp_each": 512, "path_maxdepth": 5,
         "scaling_res": 256, "scaling_counts": [1000, 10000, 100000, 1000000], "scaling_vpl_counts": [1000, 10000],
-        "bottomup_build_counts": [1000000], "timing_repeats": 2,
+        "bottomup_build_counts": [1000000], "timing_repeats": 2, "treeseeds": [1, 2, 3, 4],
         "decomp_res": 64, "decomp_vpls": 20000, "decomp_path_spp_each": 128, "decomp_depths": [1, 2, 3],
     },
     "quick": {
         "res": 128, "vpls": 10000, "crop": 32, "maxerrors": [0.005, 0.01, 0.02, 0.05],
         "bias_res": 64, "path_spp_each": 64, "path_maxdepth": 5,
         "scaling_res": 64, "scaling_counts": [1000, 10000, 100000], "scaling_vpl_counts": [1000],
-        "bottomup_build_counts": [], "timing_repeats": 1,
+        "bottomup_build_counts": [], "timing_repeats": 1, "treeseeds": [1],
         "decomp_res": 32, "decomp_vpls": 5000, "decomp_path_spp_each": 64, "decomp_depths": [1, 2],
     },
 }
 DEFAULT_MAXERROR = 0.02
+DEFAULT_BUILDER = "bottomup"  # lightcuts' default treebuilder
+OTHER_BUILDER = "topdown"
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -131,9 +133,10 @@ def vpl_spec(vpls, maxdepth=5):
     return f"vpl {vpl_params(vpls, maxdepth)}"
 
 
-def lc_spec(vpls, maxerror=DEFAULT_MAXERROR, treebuilder="topdown"):
+def lc_spec(vpls, maxerror=DEFAULT_MAXERROR, treebuilder=DEFAULT_BUILDER, treeseed=None):
+    seed = f' "integer treeseed" [{treeseed}]' if treeseed is not None else ""
     return (f'lightcuts {vpl_params(vpls)} "float maxerror" [{maxerror}] "integer maxcutsize" [{MAXCUTSIZE}] '
-            f'"float minerror" [1e-4] "string treebuilder" "{treebuilder}"')
+            f'"float minerror" [1e-4] "string treebuilder" "{treebuilder}"{seed}')
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -175,14 +178,21 @@ def experiment_crops(tools, runner, cfg, key, scene, figs):
         row["speedup_shading"] = out["vpl"]["shading_seconds"] / row["shading_seconds"]
         out["sweep"].append(row)
         if me == DEFAULT_MAXERROR:
-            out["builders"]["topdown"] = row
+            out["builders"][DEFAULT_BUILDER] = row
             figs[key] = {"vpl": ref_rgb, "lc": img, **maps}
-    run = runner.render(f"{key}_crop_lc_bottomup", scene["path"], lc_spec(vpls, DEFAULT_MAXERROR, "bottomup"),
-                        res, crop=crop, repeat=cfg["timing_repeats"])
+    run = runner.render(f"{key}_crop_lc_{OTHER_BUILDER}", scene["path"],
+                        lc_spec(vpls, DEFAULT_MAXERROR, OTHER_BUILDER), res, crop=crop, repeat=cfg["timing_repeats"])
     st, _, _ = accuracy_vs_vpl(tools, run, ref_rgb)
     row = {"maxerror": DEFAULT_MAXERROR, **tools.run_summary(run), "accuracy": st}
     row["speedup_render"] = ref["stats"]["render_seconds"] / run["stats"]["render_seconds"]
-    out["builders"]["bottomup"] = row
+    out["builders"][OTHER_BUILDER] = row
+    # The same VPLs and tree with other representatives (treeseed): how much the accuracy depends on their draw.
+    out["treeseeds"] = [{"treeseed": 0, "accuracy": out["builders"][DEFAULT_BUILDER]["accuracy"]}]
+    for ts in cfg["treeseeds"]:
+        run = runner.render(f"{key}_crop_lc_treeseed{ts}", scene["path"],
+                            lc_spec(vpls, DEFAULT_MAXERROR, DEFAULT_BUILDER, ts), res, crop=crop)
+        st, _, _ = accuracy_vs_vpl(tools, run, ref_rgb)
+        out["treeseeds"].append({"treeseed": ts, "accuracy": st})
     return out
 
 
@@ -289,7 +299,7 @@ def main():
     runner = tools.Runner(args.lcrender, out_dir, args.nthreads, reuse=args.reuse)
     started = time.time()
     res = {
-        "mode": mode, "config": cfg, "default_maxerror": DEFAULT_MAXERROR,
+        "mode": mode, "config": cfg, "default_maxerror": DEFAULT_MAXERROR, "default_builder": DEFAULT_BUILDER,
         "started": datetime.datetime.now().isoformat(timespec="seconds"),
         "command": " ".join(["python3 bench/lightcuts_bench.py"] + sys.argv[1:]),
         "machine": machine_info(), "git": git_info(), "nthreads": args.nthreads,

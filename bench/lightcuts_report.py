@@ -185,14 +185,23 @@ def yes(ok):
     return "**met**" if ok else "**missed**"
 
 
-def default_row(sc):
-    return sc["crop"]["builders"]["topdown"]
+def default_row(sc, res):
+    return sc["crop"]["builders"][res.get("default_builder", "topdown")]
+
+
+def seed_spread(sc):
+    """min / mean / max share of pixels within 2 % over the representative seeds, or None."""
+    rows = sc["crop"].get("treeseeds") or []
+    if len(rows) < 2:
+        return None
+    w = [r["accuracy"]["share_within_2pct"] for r in rows]
+    return min(w), float(np.mean(w)), max(w), len(w)
 
 
 def targets(res):
     rows = []
     for key, sc in res["scenes"].items():
-        d = default_row(sc)
+        d = default_row(sc, res)
         ok = (max(d["speedup_render"], d["speedup_cpu"]) >= TARGET_SPEEDUP
               and d["accuracy"]["share_within_2pct"] >= TARGET_WITHIN)
         meeting = [r for r in sc["crop"]["sweep"] if r["accuracy"]["share_within_2pct"] >= TARGET_WITHIN]
@@ -204,6 +213,10 @@ def targets(res):
         if max(sr, sc_) > 1.25 * min(sr, sc_):
             alt += ("; the wall-clock and CPU-time speed-ups differ because the two renders got different shares "
                     "of the shared cores (see the load averages in the JSON); the CPU-time ratio is the steadier")
+        spread = seed_spread(sc)
+        if spread:
+            alt += (f"; over {spread[3]} draws of the representatives (treeseed) {pct(spread[0], 1)} to "
+                    f"{pct(spread[2], 1)} within 2 % (mean {pct(spread[1], 1)})")
         rows.append((f"lightcuts >= {TARGET_SPEEDUP:g}x faster than vpl with >= 99 % of pixels within 2 % "
                      f"({key}, maxerror {res['default_maxerror']})",
                      f"{d['speedup_render']:.1f}x faster (CPU time: {d['speedup_cpu']:.1f}x), "
@@ -227,7 +240,8 @@ def targets(res):
                      f"{by_n[n6]['render_seconds']:.2f} s; CPU time {rc:.2f}x; without VPL generation and tree "
                      f"build {rs:.2f}x)", verdict))
         b = by_n[n6]["tree_build_seconds"]
-        rows.append(("1e6-light tree built in <= 2 s (topdown)", f"{b:.2f} s", yes(b <= TARGET_BUILD_S)))
+        rows.append((f"1e6-light tree built in <= 2 s (default builder, {res.get('default_builder', 'topdown')})",
+                     f"{b:.2f} s", yes(b <= TARGET_BUILD_S)))
     else:
         rows.append(("1e4 -> 1e6 lights costs <= 3x the time", "not measured (1e6 not run in this mode)", "n/a"))
         rows.append(("1e6-light tree built in <= 2 s", "not measured in this mode", "n/a"))
@@ -267,13 +281,13 @@ def section_setup(res):
             f"{res['config'].get('timing_repeats', 1)} runs (all runs are in the JSON); vpl, path and the "
             "whole-image lightcuts renders ran once.\n"
             "- VPL parameters everywhere: `maxdepth 5`, `mindist 0.01`, `vplseed 0`; lightcuts: `maxcutsize "
-            "1000`, `minerror 1e-4`, `treebuilder topdown` unless stated.\n")
+            f"1000`, `minerror 1e-4`, `treebuilder {res.get('default_builder', 'topdown')}` unless stated.\n")
 
 
 def section_accuracy(res):
     rows = []
     for key, sc in res["scenes"].items():
-        c, d = sc["crop"], default_row(sc)
+        c, d = sc["crop"], default_row(sc, res)
         a, v = d["accuracy"], c["vpl"]
         x0, x1, y0, y1 = c["crop_pixels"]
         rows += [
@@ -318,11 +332,29 @@ def section_accuracy(res):
             "CPU seconds of the process, and shading only (render_seconds minus VPL generation and tree build).\n\n"
             + table(["scene", "quantity", "value"], rows)
             + "\nThe errorbound check allows 1e-3 relative slack for the half-float EXR values.\n\n"
-            "![crops](lc_crops.png)\n\n### Whole image, lightcuts only\n\n"
+            "![crops](lc_crops.png)\n\n" + section_treeseeds(res) + "### Whole image, lightcuts only\n\n"
             + table(["scene", "resolution", "VPLs", "render [s]", "CPU [s]", "mean cut", "shadow rays / point",
                      "nodes visited / point", "VPL gen. [s]", "tree build [s]", "pixels at maxcutsize",
                      "cut-size histogram, pow2 bins [1,2) [2,4) ..."], full)
             + "\n![images](lc_images.png)\n")
+
+
+def section_treeseeds(res):
+    rows = []
+    for key, sc in res["scenes"].items():
+        for r in sc["crop"].get("treeseeds") or []:
+            a = r["accuracy"]
+            rows.append((key, r["treeseed"], pct(a["share_within_2pct"], 1), pct(a["rel_error_mean"]),
+                         pct(a["rel_error_p99"]), spct(a["mean_luminance_rel_diff"])))
+    if not rows:
+        return ""
+    return ("### The same VPLs and tree, other representatives\n\n"
+            "Each inner node's representative is drawn once, in proportion to intensity, when the tree is built "
+            "(`treeseed`, default the `vplseed`). A crop's pixels share the large clusters of their cuts, so their "
+            "errors are correlated: the share of pixels within 2 % depends on the draw much more than on the "
+            "pixels. Same crops, maxerror " + f"{res['default_maxerror']}" + ", default builder:\n\n"
+            + table(["scene", "treeseed", "within 2 %", "mean rel. err", "99th pct", "crop mean luminance diff"],
+                    rows) + "\n")
 
 
 def section_bias(res):
@@ -463,7 +495,7 @@ def observations(res):
     """Plain statements read off the numbers (no judgement beyond the targets)."""
     out = []
     for key, sc in res["scenes"].items():
-        d = default_row(sc)
+        d = default_row(sc, res)
         a = d["accuracy"]
         v = sc["crop"]["vpl"]
         out.append(f"- {key}: on the crop lightcuts casts {d['shadow_rays_per_shading_point']:.0f} shadow rays per "

@@ -1,5 +1,7 @@
 #include "integrator/light_tree.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
@@ -131,27 +133,48 @@ class LightTreeBuilder {
         std::vector<uint32_t> clusters(order.size());
         for (size_t i = 0; i < order.size(); ++i) clusters[i] = order[i].second;
 
-        const int window = 16;
+        // Each cluster looks for its nearest neighbour (smallest merged metric) among the `window` clusters on
+        // either side in Morton order. The metric is symmetric, so each pair is evaluated once, in parallel,
+        // into a band: metric[i * window + d] is the pair (i, i + 1 + d).
+        const int window = 8;
         uint32_t nextNode = 0;
         std::vector<int> nearest;
-        std::vector<ClusterInfo> infos;
+        std::vector<MetricInfo> infos;
+        std::vector<float> metric;
         while (clusters.size() > 1) {
             size_t n = clusters.size();
             infos.resize(n);
-            for (size_t i = 0; i < n; ++i) infos[i] = tree_.info(clusters[i], vpls_);
+            metric.assign(n * size_t(window), kInfinity);
+            tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
+                for (size_t i = r.begin(); i < r.end(); ++i) infos[i] = metricInfo(tree_.info(clusters[i], vpls_));
+            });
+            tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
+                for (size_t i = r.begin(); i < r.end(); ++i)
+                    for (size_t d = 0; d < size_t(window) && i + 1 + d < n; ++d)
+                        metric[i * window + d] = mergedMetric(infos[i], infos[i + 1 + d], c);
+            });
             nearest.assign(n, -1);
-            for (size_t i = 0; i < n; ++i) {
-                float best = kInfinity;
-                size_t lo = i >= size_t(window) ? i - window : 0, hi = std::min(n - 1, i + window);
-                for (size_t j = lo; j <= hi; ++j) {
-                    if (j == i) continue;
-                    float m = mergedMetric(infos[i], infos[j], c);
-                    if (m < best || (m == best && int(j) < nearest[i])) {
-                        best = m;
-                        nearest[i] = int(j);
+            tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
+                for (size_t i = r.begin(); i < r.end(); ++i) {
+                    // Candidates in ascending j; on ties the smallest j wins (deterministic).
+                    float best = kInfinity;
+                    for (size_t d = size_t(window); d-- > 0;) {
+                        if (i < d + 1) continue;
+                        float m = metric[(i - d - 1) * window + d];
+                        if (m < best) {
+                            best = m;
+                            nearest[i] = int(i - d - 1);
+                        }
+                    }
+                    for (size_t d = 0; d < size_t(window) && i + 1 + d < n; ++d) {
+                        float m = metric[i * window + d];
+                        if (m < best) {
+                            best = m;
+                            nearest[i] = int(i + 1 + d);
+                        }
                     }
                 }
-            }
+            });
             // Merge mutual nearest neighbours; the rest carry over.
             std::vector<uint32_t> next;
             next.reserve(n);
@@ -173,10 +196,29 @@ class LightTreeBuilder {
     }
 
   private:
-    float mergedMetric(const ClusterInfo& a, const ClusterInfo& b, float c) const {
+    // What the metric needs of a cluster: its info plus the normal cone's half-angle, computed once per round.
+    struct MetricInfo {
+        ClusterInfo info;
+        float theta;  // half-angle of the cone; pi for the whole sphere
+    };
+    static MetricInfo metricInfo(const ClusterInfo& i) {
+        float c = i.cone.cosHalfAngle;
+        return {i, c <= -1 ? kPi : std::acos(std::min(1.f, c))};
+    }
+    // The metric of the merged cluster. The merged cone's half-angle follows mergeCones (the cone union) without
+    // forming its axis: only (1 - cos beta) enters the metric.
+    float mergedMetric(const MetricInfo& a, const MetricInfo& b, float c) const {
         VPLKind kind = tree_.kind_;
-        DirectionCone cone = kind == VPLKind::Omni ? DirectionCone::sphere() : mergeCones(a.cone, b.cone);
-        return clusterMetric(kind, unionBounds(a.box, b.box), cone, (a.intensity + b.intensity).luminance(), c);
+        float cosMerged = -1;
+        if (kind != VPLKind::Omni && a.theta < kPi && b.theta < kPi) {
+            float thetaD = std::acos(clampf(dot(a.info.cone.axis, b.info.cone.axis), -1, 1));
+            float theta = thetaD + b.theta <= a.theta   ? a.theta
+                          : thetaD + a.theta <= b.theta ? b.theta
+                                                        : 0.5f * (a.theta + thetaD + b.theta);
+            cosMerged = theta >= kPi ? -1.f : std::cos(theta);
+        }
+        return clusterMetric(kind, unionBounds(a.info.box, b.info.box), {Vec3(0, 0, 1), cosMerged},
+                             (a.info.intensity + b.info.intensity).luminance(), c);
     }
     static uint64_t expandBits(uint64_t v) {
         v &= 0x1fffff;

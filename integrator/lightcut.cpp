@@ -15,24 +15,28 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
     s.maxError = params.getOneFloat("maxerror", 0.02f);
     s.maxCutSize = params.getOneInt("maxcutsize", 1000);
     s.minError = params.getOneFloat("minerror", 1e-4f);
-    std::string b = params.getOneString("treebuilder", "topdown");
+    std::string b = params.getOneString("treebuilder", "bottomup");
+    s.treeSeed = params.getOneInt("treeseed", -1);
     if (!(s.maxError > 0) || !std::isfinite(s.maxError))
         errorAt(params.locationOf("maxerror"), "\"maxerror\" must be a positive number");
     if (s.maxCutSize < 1) errorAt(params.locationOf("maxcutsize"), "\"maxcutsize\" must be >= 1");
     if (!(s.minError >= 0) || !std::isfinite(s.minError))
         errorAt(params.locationOf("minerror"), "\"minerror\" must be a finite number >= 0");
+    if (params.has("treeseed") && s.treeSeed < 0)
+        errorAt(params.locationOf("treeseed"), "\"treeseed\" must be >= 0 (leave it out to use vplseed)");
     if (b == "topdown")
         s.builder = TreeBuilder::TopDown;
     else if (b == "bottomup")
         s.builder = TreeBuilder::BottomUp;
     else
-        errorAt(params.locationOf("treebuilder"), "unknown \"treebuilder\" \"" + b + "\" (topdown, bottomup)");
+        errorAt(params.locationOf("treebuilder"), "unknown \"treebuilder\" \"" + b + "\" (bottomup, topdown)");
     return s;
 }
 
 std::string LightcutSettings::toString() const {
     return "maxerror " + std::to_string(maxError) + " maxcutsize " + std::to_string(maxCutSize) + " minerror " +
-           std::to_string(minError) + " treebuilder " + (builder == TreeBuilder::TopDown ? "topdown" : "bottomup");
+           std::to_string(minError) + " treebuilder " + (builder == TreeBuilder::TopDown ? "topdown" : "bottomup") +
+           (treeSeed >= 0 ? " treeseed " + std::to_string(treeSeed) : "");
 }
 
 size_t LightForest::memoryBytes() const {

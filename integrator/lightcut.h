@@ -8,7 +8,9 @@
 // | maxcutsize    | integer | 1000     | largest cut per shading point                                       |
 // | minerror      | float   | 1e-4     | absolute floor of the threshold, relative to the image's mean       |
 // |               |         |          | unshadowed estimate (dark and shadowed points stop refining)        |
-// | treebuilder   | string  | topdown  | "topdown" or "bottomup" (see light_tree.h)                          |
+// | treebuilder   | string  | bottomup | "bottomup" or "topdown" (see light_tree.h); bottom-up gives ~40%    |
+// |               |         |          | smaller cuts on the benchmark scenes (docs/bench/lightcuts.md)      |
+// | treeseed      | integer | vplseed  | seed of the representatives' draw (the VPLs stay those of vplseed)  |
 #pragma once
 
 #include <array>
@@ -25,7 +27,8 @@ struct LightcutSettings {
     float maxError = 0.02f;
     int maxCutSize = 1000;
     float minError = 1e-4f;
-    TreeBuilder builder = TreeBuilder::TopDown;
+    TreeBuilder builder = TreeBuilder::BottomUp;
+    int64_t treeSeed = -1;  // < 0: the VPL seed
     static LightcutSettings fromParams(const ParameterDictionary& params);
     std::string toString() const;
 };
