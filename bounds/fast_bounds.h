@@ -94,6 +94,8 @@ class CosineBox {
         state_ = Finite;
     }
 
+    bool empty() const { return state_ == Empty; }
+
     float maxCos(const Vec3& a) const {
         if (state_ != Finite) return state_ == Empty ? -1.f : 1.f;
         // Does the ray {t a} meet the box? Slab test; each t carries a relative rounding error below 2e-7 (the

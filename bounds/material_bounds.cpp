@@ -27,6 +27,7 @@
 #include "bounds/material_bounds.h"
 
 #include "bounds/direction_math.h"
+#include "bounds/fast_bounds.h"
 
 namespace lc {
 
@@ -37,7 +38,7 @@ namespace {
 // A set of unit directions in the shading frame, optionally mirrored in z.
 class DirSet {
   public:
-    enum class Kind { LocalBox, Cone, WorldBox };
+    enum class Kind { LocalBox, Cone, WorldBox, FastNegatedWorldBox };
     static DirSet localBox(const Bounds3& b) {
         DirSet s(Kind::LocalBox);
         s.box_ = Box3d(b);
@@ -57,7 +58,18 @@ class DirSet {
         s.mapped_ = MappedBox(s.box_, V3d(f.x), V3d(f.y), V3d(f.z));
         return s;
     }
-    bool empty() const { return kind_ != Kind::Cone && box_.empty(); }
+    // The directions -v / |v| for v in a world box given as a CosineBox (float, within kFastCosineSlack above
+    // the exact values), in a frame that the caller has checked orthonormal to float rounding.
+    static DirSet fastNegatedWorldBox(const CosineBox& b, const Frame& f) {
+        DirSet s(Kind::FastNegatedWorldBox);
+        s.fast_ = &b;
+        s.frame_ = f;
+        return s;
+    }
+    bool empty() const {
+        if (kind_ == Kind::FastNegatedWorldBox) return fast_->empty();
+        return kind_ != Kind::Cone && box_.empty();
+    }
     void mirror() { mirrored_ = !mirrored_; }
 
     // Largest dot(a, w) over the set (a unit, shading frame).
@@ -67,6 +79,11 @@ class DirSet {
             case Kind::LocalBox: return maxCosBox(box_, a);
             case Kind::Cone: return maxCosCone(axis_, cosHalf_, a);
             case Kind::WorldBox: return maxCosMapped(mapped_, a);
+            case Kind::FastNegatedWorldBox: {
+                // dot(a, M u) = dot(M^T a, u) for the orthonormal frame M; u = -v, so the axis is negated.
+                Vec3 w = -(float(a.x) * frame_.x + float(a.y) * frame_.y + float(a.z) * frame_.z);
+                return fast_->maxCos(normalize(w));
+            }
         }
         return 1;
     }
@@ -96,6 +113,8 @@ class DirSet {
     V3d axis_{0, 0, 1};
     double cosHalf_ = -1;
     MappedBox mapped_;
+    const CosineBox* fast_ = nullptr;
+    Frame frame_;
     bool mirrored_ = false;
 };
 
@@ -291,6 +310,25 @@ float materialBoundBox(const MaterialLobes& lobes, const Vec3& woLocal, const Bo
 float materialBoundBox(const MaterialLobes& lobes, const Vec3& woLocal, const Bounds3& vectorsWorld,
                        const Frame& shadingFrame) {
     return boundImpl(lobes, woLocal, DirSet::worldBox(vectorsWorld, shadingFrame));
+}
+
+bool isOrthonormalForFastBounds(const Frame& f) {
+    // Unit and orthogonal to 1e-6: the frame change then moves a cosine by less than a tenth of the slack.
+    auto near = [](float v, float target) { return std::abs(v - target) <= 1e-6f; };
+    return near(dot(f.x, f.x), 1) && near(dot(f.y, f.y), 1) && near(dot(f.z, f.z), 1) && near(dot(f.x, f.y), 0) &&
+           near(dot(f.x, f.z), 0) && near(dot(f.y, f.z), 0);
+}
+
+float materialBoundFast(const MaterialLobes& lobes, const Vec3& woLocal, const CosineBox& pointMinusLights,
+                        const Frame& shadingFrame) {
+    if (!isOrthonormalForFastBounds(shadingFrame)) {
+        // Not orthonormal enough for the fast path's slack: answer for every direction (conservative).
+        return boundImpl(lobes, woLocal, DirSet::cone(DirectionCone::sphere()));
+    }
+    // The fast cosines carry up to kFastCosineSlack; the lobes' bounds grow with every cosine they are given,
+    // so the result stays an upper bound. 1e-5 relative covers the float frame change.
+    return roundUp(double(boundImpl(lobes, woLocal, DirSet::fastNegatedWorldBox(pointMinusLights, shadingFrame))) *
+                   (1 + 1e-5));
 }
 
 }  // namespace lc

@@ -56,4 +56,12 @@ float materialBoundBox(const MaterialLobes& lobes, const Vec3& woLocal, const Bo
 float materialBoundBox(const MaterialLobes& lobes, const Vec3& woLocal, const Bounds3& vectorsWorld,
                        const Frame& shadingFrame);
 
+class CosineBox;
+// The fast path of the cut's inner loop (bounds/fast_bounds.h): the directions toward the lights are -v / |v|
+// for v in the box `pointMinusLights` (p - y, world space), with cosines from CosineBox. Never below
+// materialBoundBox of the same set; a frame that is not orthonormal to 1e-6 gets the bound over all directions.
+float materialBoundFast(const MaterialLobes& lobes, const Vec3& woLocal, const CosineBox& pointMinusLights,
+                        const Frame& shadingFrame);
+bool isOrthonormalForFastBounds(const Frame& f);
+
 }  // namespace lc

@@ -92,10 +92,9 @@ float clusterErrorBound(const ClusterInfo& c, VPLKind kind, const ShadingPoint& 
         if (lobes.diffuseTransmittance > 0)
             m += lobes.diffuseTransmittance * kInvPi * std::max(0.f, cosines.maxCos(n));
     } else {
-        // Glossy lobes: the exact bound over the rotated box (bounds/README.md: up to 20x tighter at the 90th
-        // percentile than bounding the rotated box first).
-        Bounds3 toLights(-fromLights.pMax, -fromLights.pMin);
-        m = materialBoundBox(lobes, s.woLocal(), toLights, s.frame());
+        // Glossy lobes: the exact bound over the box of directions in the shading frame (bounds/README.md: up
+        // to 20x tighter at the 90th percentile than bounding the rotated box first), with float cosines.
+        m = materialBoundFast(lobes, s.woLocal(), cosines, s.frame());
     }
     // 1e-5 relative covers the float rounding of the products.
     return m * g / d2 * intensity * (1 + 1e-5f);

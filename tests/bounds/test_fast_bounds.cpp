@@ -7,6 +7,7 @@
 
 #include "bound_test_util.h"
 #include "bounds/fast_bounds.h"
+#include "bounds/material_bounds.h"
 
 using namespace lc;
 using namespace lc::bt;
@@ -136,4 +137,65 @@ TEST(FastBounds, DegenerateBoxes) {
     // NaN or infinite coordinates give no bound rather than a wrong one.
     Bounds3 inf(Point3(1, 1, 1), Point3(kInfinity, 2, 2));
     EXPECT_EQ(CosineBox(inf).maxCos(-z), 1.f);
+}
+
+// The glossy fast path: the same lobe bounds fed with CosineBox cosines of the world box, never below the
+// double-precision world-box bound, and almost always equal to it. Boxes within 1e-5 (relative) of the origin are
+// left out of the comparison: for very elongated ones there the parallelepiped cosines of the double path
+// (maxCosMapped) come out up to ~4e-5 above the true maximum (checked against a dense edge search), so the
+// fast path may legitimately be below them; its cosines are checked against maxCosine above.
+TEST(FastBounds, MaterialBoundNeverBelowTheWorldBoxBound) {
+    TestRng r(404);
+    int below = 0, configs = 0;
+    std::vector<double> ratios;
+    for (int i = 0; i < kConfigs / 4; ++i) {
+        MaterialLobes lobes;
+        if (r.chance(0.7)) lobes.diffuseReflectance = float(r.u());
+        if (r.chance(0.2)) lobes.diffuseTransmittance = float(r.u());
+        int nmf = 1 + r.index(3);
+        for (int j = 0; j < nmf; ++j) {
+            MaterialLobes::Microfacet m;
+            m.alphaX = float(r.logUniform(1e-3, 1));
+            m.alphaY = r.chance(0.5) ? m.alphaX : float(r.logUniform(1e-3, 1));
+            m.scale = float(r.uniform(0.05, 1));
+            m.transmission = r.chance(0.3);
+            if (m.transmission) m.eta = float(r.chance(0.5) ? r.uniform(1.1, 2.5) : 1 / r.uniform(1.1, 2.5));
+            lobes.addMicrofacet(m);
+        }
+        Frame frame = Frame::fromZ(normalize(uniformSphere(r).f()));
+        D3 wo = uniformSphere(r);
+        if (r.chance(0.05)) wo.z = 1e-3 * (r.chance(0.5) ? 1 : -1);  // grazing
+        Vec3 woLocal = normalize(wo.f());
+        Bounds3 v = randomVectorBox(r);
+        Bounds3 toLights(-v.pMax, -v.pMin);
+        float exact = materialBoundBox(lobes, woLocal, toLights, frame);
+        float fast = materialBoundFast(lobes, woLocal, CosineBox(v), frame);
+        if (relativeDistanceFromOrigin(v) < 1e-5) continue;
+        below += fast < exact;
+        if (exact > 0 && std::isfinite(exact)) ratios.push_back(double(fast) / exact);
+        ++configs;
+    }
+    std::sort(ratios.begin(), ratios.end());
+    double median = ratios[ratios.size() / 2], p90 = ratios[ratios.size() * 9 / 10];
+    RecordProperty("ratio_median", std::to_string(median));
+    RecordProperty("ratio_p90", std::to_string(p90));
+    EXPECT_EQ(below, 0) << "of " << configs;
+    EXPECT_LT(median, 1.001);
+    EXPECT_LT(p90, 1.01);
+}
+
+TEST(FastBounds, MaterialBoundRefusesFramesThatAreNotOrthonormal) {
+    Frame skew(Vec3(1, 0, 0), Vec3(0.01f, 1, 0), Vec3(0, 0, 1));
+    EXPECT_FALSE(isOrthonormalForFastBounds(skew));
+    EXPECT_TRUE(isOrthonormalForFastBounds(Frame::fromZ(normalize(Vec3(0.3f, -0.5f, 0.8f)))));
+    MaterialLobes lobes;
+    MaterialLobes::Microfacet m;
+    m.alphaX = m.alphaY = 0.05f;
+    lobes.addMicrofacet(m);
+    Vec3 wo = normalize(Vec3(0.2f, 0.1f, 1));
+    // A box of light directions far from the specular peak: the skewed frame gets the all-directions bound.
+    Bounds3 v(Point3(-1, 5, -1.2f), Point3(-0.9f, 5.1f, -1.1f));
+    float all = materialBound(lobes, wo, DirectionCone::sphere());
+    EXPECT_GE(materialBoundFast(lobes, wo, CosineBox(v), skew), all);
+    EXPECT_LT(materialBoundFast(lobes, wo, CosineBox(v), Frame()), all);
 }
