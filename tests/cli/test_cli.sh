@@ -82,11 +82,21 @@ printf 'precious exr' > out.exr
 printf 'Film "rgb" "integer xresolution" [256] "integer yresolution" [256]\nSampler "independent" "integer pixelsamples" [100000]\nCamera "perspective"\nWorldBegin\nLightSource "point" "rgb I" [1 1 1]\nShape "sphere"\n' > long.pbrt
 "$lcrender" --quiet --nthreads 2 --outfile out.exr long.pbrt 2> sigint.txt &
 pid=$!
-sleep 2
+# A background job of a non-interactive shell starts with SIGINT ignored, so a signal sent before lcrender has
+# installed its handler would be lost (slow starts: sanitizer builds). Wait until the handler is there
+# (SigCgt bit 2 in /proc), then until the render has run for a moment.
+caught=0
+for _ in $(seq 1 600); do
+  mask=$(awk '/^SigCgt:/ {print $2}' /proc/$pid/status 2>/dev/null || true)
+  if [ -n "$mask" ] && (( (16#$mask >> 1) & 1 )); then caught=1; break; fi
+  sleep 0.1
+done
+sleep 1
 kill -INT $pid
-timeout 30 tail --pid=$pid -f /dev/null
+timeout 60 tail --pid=$pid -f /dev/null || { echo "lcrender did not stop within 60 s of SIGINT"; kill -9 $pid; }
 wait $pid
 rc=$?
+[ $caught -eq 1 ] || echo "note: never saw lcrender's SIGINT handler in /proc/$pid/status"
 if [ $rc -eq 130 ] && [ "$(cat out.exr)" = "precious exr" ] && [ -s out.partial.exr ]; then
   passed=$((passed + 1)); echo "ok   SIGINT writes a partial image beside the untouched target"
 else
