@@ -5,6 +5,8 @@
 // and tiny ones, very thin and very flat boxes).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "bound_test_util.h"
 #include "bounds/fast_bounds.h"
 #include "bounds/material_bounds.h"
@@ -14,7 +16,12 @@ using namespace lc::bt;
 
 namespace {
 
-constexpr int kConfigs = 1000000;
+// LC_BOUNDS_CONFIGS overrides the count (sanitizer runs), as in test_tightness.cpp.
+int configCount() {
+    const char* e = std::getenv("LC_BOUNDS_CONFIGS");
+    return e ? std::max(100, std::atoi(e)) : 1000000;
+}
+const int kConfigs = configCount();
 
 // A box of vectors: a centre at a log-uniform distance in a random direction, extents from zero to far larger
 // than the distance, sometimes flat along one axis, sometimes snapped so a face passes through the origin.
