@@ -17,6 +17,9 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
     s.minError = params.getOneFloat("minerror", 1e-4f);
     std::string b = params.getOneString("treebuilder", "bottomup");
     s.treeSeed = params.getOneInt("treeseed", -1);
+    s.adaptiveShadow = params.getOneFloat("adaptiveshadow", 0.f);
+    if (!(s.adaptiveShadow >= 0 && s.adaptiveShadow < 1))
+        errorAt(params.locationOf("adaptiveshadow"), "\"adaptiveshadow\" must be in [0, 1) (0 turns it off)");
     if (!(s.maxError > 0) || !std::isfinite(s.maxError))
         errorAt(params.locationOf("maxerror"), "\"maxerror\" must be a positive number");
     if (s.maxCutSize < 1) errorAt(params.locationOf("maxcutsize"), "\"maxcutsize\" must be >= 1");
@@ -36,7 +39,8 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
 std::string LightcutSettings::toString() const {
     return "maxerror " + std::to_string(maxError) + " maxcutsize " + std::to_string(maxCutSize) + " minerror " +
            std::to_string(minError) + " treebuilder " + (builder == TreeBuilder::TopDown ? "topdown" : "bottomup") +
-           (treeSeed >= 0 ? " treeseed " + std::to_string(treeSeed) : "");
+           (treeSeed >= 0 ? " treeseed " + std::to_string(treeSeed) : "") +
+           (adaptiveShadow > 0 ? " adaptiveshadow " + std::to_string(adaptiveShadow) : "");
 }
 
 size_t LightForest::memoryBytes() const {
@@ -107,6 +111,7 @@ struct CutNode {
     uint8_t kind;
     RGB estimate;
     RGB mgv;  // M G V of the representative: estimate / intensity per channel
+    bool estimatedV;  // V is the adaptive shadow test's ratio, not the representative's own ray
     bool operator<(const CutNode& o) const { return bound < o.bound; }
 };
 }  // namespace
@@ -122,27 +127,60 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     };
     RGB total(0.f);
     float minDist2 = vpls_.minDist2;
-    // The representative's unshadowed M G I and its visibility (one shadow ray).
-    auto evalRep = [&](uint32_t light) {
+    // Ward-style adaptive shadow testing (Ward 1994, as in many-lights.md): a representative whose cluster can
+    // contribute at most `adaptiveShadow` times the current threshold gets the share of visible rays so far in
+    // this cut instead of its own ray, once a few rays have been cast. Its error stays within its bound.
+    constexpr int kMinTested = 4;
+    int visibleRays = 0;
+    float skippedLeafBound = 0;  // the unshadowed contributions of leaves whose ray was skipped
+    auto threshold = [&] { return settings_.maxError * std::max(total.luminance(), absoluteFloor_); };
+    // The representative's unshadowed M G I and its visibility (one shadow ray, or the ratio); `bound` limits
+    // what the cluster can contribute (for a leaf: < 0, its own unshadowed value is the limit).
+    bool lastEstimated = false;  // whether the last evalRep used the ratio
+    auto evalRep = [&](uint32_t light, float bound, const RGB& clusterIntensity) {
+        lastEstimated = false;
         const VPL& v = vpls_.lights[light];
         RGB u = vplUnshadowed(v, sp, minDist2);
         if (u.isBlack()) return RGB(0.f);
+        RGB mg = u / v.intensity;  // M G per channel
+        if (settings_.adaptiveShadow > 0 && st.shadowRays >= kMinTested) {
+            float limit = bound >= 0 ? bound : (mg * clusterIntensity).luminance();
+            if (limit <= settings_.adaptiveShadow * threshold()) {
+                st.shadowRaysSkipped++;
+                lastEstimated = true;
+                if (bound < 0) skippedLeafBound += limit;
+                return mg * (float(visibleRays) / float(st.shadowRays));
+            }
+        }
         st.shadowRays++;
-        return vplVisible(v, sp, host_) ? u / v.intensity : RGB(0.f);  // M G V per channel
+        bool visible = vplVisible(v, sp, host_);
+        visibleRays += visible;
+        return visible ? mg : RGB(0.f);  // M G V per channel
     };
-    auto consider = [&](uint32_t ref, VPLKind kind, const LightTree& tree, const RGB* parentMgv,
+    // A child sharing its parent's representative reuses the parent's M G V, except a leaf whose parent only
+    // had the estimated visibility: a leaf's estimate must be its own (its error bound is 0).
+    auto consider = [&](uint32_t ref, VPLKind kind, const LightTree& tree, const CutNode* parent,
                         uint32_t parentRep) {
         ClusterInfo c = tree.info(ref, vpls_);
         st.nodesVisited++;
-        float bound = isLeaf(ref) ? 0.f : clusterErrorBound(c, kind, sp, minDist2);
-        if (!isLeaf(ref) && bound == 0) return;  // no light of the cluster reaches sp: dropped without a ray
-        RGB mgv = (parentMgv && c.representative == parentRep) ? *parentMgv : evalRep(c.representative);
+        bool leaf = isLeaf(ref);
+        float bound = leaf ? 0.f : clusterErrorBound(c, kind, sp, minDist2);
+        if (!leaf && bound == 0) return;  // no light of the cluster reaches sp: dropped without a ray
+        RGB mgv;
+        bool estimated;
+        if (parent && c.representative == parentRep && !(leaf && parent->estimatedV)) {
+            mgv = parent->mgv;
+            estimated = parent->estimatedV;
+        } else {
+            mgv = evalRep(c.representative, leaf ? -1.f : bound, c.intensity);
+            estimated = lastEstimated;
+        }
         RGB est = mgv * c.intensity;
         total += est;
-        if (isLeaf(ref))
+        if (leaf)
             st.cutSize++;
         else
-            push({bound, ref, uint8_t(kind), est, mgv});
+            push({bound, ref, uint8_t(kind), est, mgv, estimated});
     };
     for (int k = 0; k < kVPLKindCount; ++k) {
         const LightTree& t = forest_.trees[size_t(k)];
@@ -150,17 +188,17 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     }
     while (!heap.empty()) {
         const CutNode& top = heap.front();
-        float threshold = settings_.maxError * std::max(total.luminance(), absoluteFloor_);
-        if (top.bound <= threshold || st.cutSize + int(heap.size()) >= settings_.maxCutSize) break;
+        if (top.bound <= threshold() || st.cutSize + int(heap.size()) >= settings_.maxCutSize) break;
         CutNode n = top;
         std::pop_heap(heap.begin(), heap.end());
         heap.pop_back();
         total -= n.estimate;
         const LightTree& t = forest_.trees[n.kind];
         const LightTreeNode& node = t.node(n.ref);
-        for (uint32_t child : node.child) consider(child, VPLKind(n.kind), t, &n.mgv, node.representative);
+        for (uint32_t child : node.child) consider(child, VPLKind(n.kind), t, &n, node.representative);
     }
     st.cutSize += int(heap.size());
+    st.errorBound = skippedLeafBound;
     for (const CutNode& n : heap) st.errorBound += n.bound;
     // Refinement subtracts and re-adds estimates: clamp the rounding residue.
     total = RGB(std::max(0.f, total.r), std::max(0.f, total.g), std::max(0.f, total.b));

@@ -11,6 +11,9 @@
 // | treebuilder   | string  | bottomup | "bottomup" or "topdown" (see light_tree.h); bottom-up gives ~40%    |
 // |               |         |          | smaller cuts on the benchmark scenes (docs/bench/lightcuts.md)      |
 // | treeseed      | integer | vplseed  | seed of the representatives' draw (the VPLs stay those of vplseed)  |
+// | adaptiveshadow| float   | 0 (off)  | Ward-style adaptive shadow test: a representative whose cluster can  |
+// |               |         |          | add at most this fraction of the threshold gets the cut's visibility |
+// |               |         |          | ratio so far instead of a shadow ray                                |
 #pragma once
 
 #include <array>
@@ -29,6 +32,7 @@ struct LightcutSettings {
     float minError = 1e-4f;
     TreeBuilder builder = TreeBuilder::BottomUp;
     int64_t treeSeed = -1;  // < 0: the VPL seed
+    float adaptiveShadow = 0;
     static LightcutSettings fromParams(const ParameterDictionary& params);
     std::string toString() const;
 };
@@ -37,6 +41,7 @@ struct LightcutSettings {
 struct CutStats {
     int cutSize = 0;        // nodes in the final cut
     int shadowRays = 0;     // visibility queries cast
+    int shadowRaysSkipped = 0;  // representatives given the visibility ratio instead (adaptiveshadow)
     int nodesVisited = 0;   // nodes whose bound was computed
     float errorBound = 0;   // sum of the final cut's error bounds (luminance)
     float estimate = 0;     // luminance of the result

@@ -40,15 +40,21 @@ RGB exactSum(const VPLSet& vpls, const ShadingPoint& sp, const ManyLightHost& ho
 }  // namespace
 
 // The cut's error is at most the sum of its nodes' bounds: estimate and truth of a cluster both lie in
-// [0, bound]. With shadows (a blocker) and without, over many shading points.
-TEST(Lightcut, ErrorNeverExceedsTheCutsErrorBound) {
+// [0, bound]. With shadows (a blocker) and without, over many shading points; with the adaptive shadow test
+// (representatives of small clusters get the cut's visibility ratio) as well, whose skipped leaves are counted
+// in the bound.
+class LightcutBound : public ::testing::TestWithParam<float> {};
+
+TEST_P(LightcutBound, ErrorNeverExceedsTheCutsErrorBound) {
     VPLSet vpls = sceneVPLs(3000, 4);
     LightForest forest = LightForest::build(vpls, TreeBuilder::TopDown, 1);
     test::MockHost host;
     host.blockerZ = 1.f;
     host.blockerHalfWidth = 0.7f;
     LightcutSettings s;
+    s.adaptiveShadow = GetParam();
     LightcutEvaluator cuts(vpls, forest, host, s, 0.f);
+    int skipped = 0;
     RNG rng(12);
     int checked = 0;
     for (int i = 0; i < 400; ++i) {
@@ -66,10 +72,17 @@ TEST(Lightcut, ErrorNeverExceedsTheCutsErrorBound) {
         EXPECT_LE(err, st.errorBound * 1.001f + 1e-7f) << "point " << i;
         EXPECT_LE(st.cutSize, s.maxCutSize);
         EXPECT_GT(st.cutSize, 0);
+        skipped += st.shadowRaysSkipped;
         ++checked;
     }
     EXPECT_EQ(checked, 400);
+    if (GetParam() > 0)
+        EXPECT_GT(skipped, 0);  // the test must actually skip rays to mean anything
+    else
+        EXPECT_EQ(skipped, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(AdaptiveShadow, LightcutBound, ::testing::Values(0.f, 0.3f, 0.9f));
 
 // Refining to the leaves (tiny maxerror, unlimited cut) gives the brute-force sum.
 TEST(Lightcut, ZeroToleranceEqualsBruteForce) {

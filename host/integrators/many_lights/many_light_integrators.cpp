@@ -60,7 +60,7 @@ class VPLIntegratorBase : public PixelIntegrator {
 
   protected:
     struct Counters {
-        long long samples = 0, shadingPoints = 0, shadowRays = 0, nodesVisited = 0, cutSizeSum = 0;
+        long long samples = 0, shadingPoints = 0, shadowRays = 0, shadowRaysSkipped = 0, nodesVisited = 0, cutSizeSum = 0;
         std::vector<long long> cutHistogram = std::vector<long long>(12, 0);  // cut sizes by power of two
         char pad[64];
     };
@@ -73,6 +73,7 @@ class VPLIntegratorBase : public PixelIntegrator {
             t.samples += c.samples;
             t.shadingPoints += c.shadingPoints;
             t.shadowRays += c.shadowRays;
+            t.shadowRaysSkipped += c.shadowRaysSkipped;
             t.nodesVisited += c.nodesVisited;
             t.cutSizeSum += c.cutSizeSum;
             for (size_t i = 0; i < t.cutHistogram.size(); ++i) t.cutHistogram[i] += c.cutHistogram[i];
@@ -161,6 +162,7 @@ class LightcutsIntegrator final : public VPLIntegratorBase {
         RGB L = evaluator_->evaluate(sp, &st);
         c.shadingPoints++;
         c.shadowRays += st.shadowRays;
+        c.shadowRaysSkipped += st.shadowRaysSkipped;
         c.nodesVisited += st.nodesVisited;
         c.cutSizeSum += st.cutSize;
         int bin = 0;
@@ -176,6 +178,7 @@ class LightcutsIntegrator final : public VPLIntegratorBase {
         double n = double(std::max(1LL, t.shadingPoints));
         st.set("mean_cut_size", double(t.cutSizeSum) / n);
         st.set("nodes_visited", double(t.nodesVisited));
+        st.set("shadow_rays_skipped", double(t.shadowRaysSkipped));
         st.set("nodes_visited_per_shading_point", double(t.nodesVisited) / n);
         std::vector<double> hist(t.cutHistogram.begin(), t.cutHistogram.end());
         st.setArray("cut_size_histogram_pow2", hist);
