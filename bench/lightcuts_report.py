@@ -482,6 +482,18 @@ def section_builders(res):
            f"Same crops as section 1, {res['config']['vpls']} VPLs, maxerror {res['default_maxerror']}.\n\n"
            + table(["scene", "builder", "render [s]", "speed-up vs vpl", "mean cut", "shadow rays / point",
                     "tree build [s]", "mean rel. err", "99th pct", "over 2 %", "HDR-FLIP"], rows))
+    ad = []
+    for key, sc in res["scenes"].items():
+        base = default_row(sc, res)
+        for r in [dict(base, adaptiveshadow=0, shadow_rays_skipped=0)] + (sc["crop"].get("adaptiveshadow") or []):
+            pts = max(1.0, r.get("shading_points", 1))
+            ad.append((key, r["adaptiveshadow"], f"{r['render_seconds']:.3f}", f"{r['cpu_seconds']:.2f}",
+                       f"{r['shadow_rays_per_shading_point']:.1f}", f"{r['shadow_rays_skipped'] / pts:.1f}",
+                       pct(r["accuracy"]["rel_error_mean"]), pct(r["accuracy"]["share_within_2pct"], 1)))
+    if len(ad) > len(res["scenes"]):
+        out += ("\nWard-style adaptive shadow testing (`adaptiveshadow`; 0 = off, the default), same crops:\n\n"
+                + table(["scene", "adaptiveshadow", "render [s]", "CPU [s]", "shadow rays / point",
+                         "rays skipped / point", "mean rel. err", "within 2 %"], ad))
     if res.get("bottomup_build"):
         out += ("\nTree build time at large counts (Cornell box, 4x4-pixel crop; only the build matters):\n\n"
                 + table(["builder", "VPLs", "tree build [s]", "VPL gen. [s]", "bytes / light"],
