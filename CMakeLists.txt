@@ -12,6 +12,7 @@ endif()
 option(LC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 option(LC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LC_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 # --- Dependencies: Debian 12 packages only (scripts/setup-deps installs them). ---
 find_package(PkgConfig REQUIRED)
@@ -42,6 +43,9 @@ target_compile_definitions(lc_options INTERFACE LC_SOURCE_DIR="${PROJECT_SOURCE_
 add_subdirectory(bounds)
 add_subdirectory(integrator)
 add_subdirectory(host)
+if(LC_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(LC_BUILD_TESTS)
   enable_testing()

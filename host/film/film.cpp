@@ -23,6 +23,8 @@ FilmSettings createFilmSettings(const std::string& name, const ParameterDictiona
     if (!crop.empty() && !pb.empty()) errorAt(loc, "give either \"cropwindow\" or \"pixelbounds\", not both");
     if (!crop.empty()) {
         if (crop.size() != 4) errorAt(params.locationOf("cropwindow"), "\"cropwindow\" needs four values");
+        for (float c : crop)
+            if (!std::isfinite(c)) errorAt(params.locationOf("cropwindow"), "\"cropwindow\" values must be finite");
         // pbrt-v4: pixel bounds are the ceilings of the crop window corners in raster space.
         s.bounds = {int(std::ceil(s.xResolution * clampf(crop[0], 0, 1))),
                     int(std::ceil(s.yResolution * clampf(crop[2], 0, 1))),

@@ -51,8 +51,9 @@ std::string TriangleFilter::toString() const { return "triangle " + radiusText(r
 
 TabulatedFilterSampler::TabulatedFilterSampler(const Filter& filter) : radius_(filter.radius()) {
     // About 32 cells per unit of width, as pbrt-v4 uses; the cap bounds memory for huge radii.
-    int nx = std::clamp(int(std::ceil(64 * radius_.x)), 16, 1024);
-    int ny = std::clamp(int(std::ceil(64 * radius_.y)), 16, 1024);
+    // Clamped in float: a huge radius must not overflow the int conversion.
+    int nx = int(std::clamp(std::ceil(64 * radius_.x), 16.f, 1024.f));
+    int ny = int(std::clamp(std::ceil(64 * radius_.y), 16.f, 1024.f));
     float dx = 2 * radius_.x / float(nx), dy = 2 * radius_.y / float(ny);
     std::vector<float> values(size_t(nx) * size_t(ny));
     for (int y = 0; y < ny; ++y)

@@ -85,6 +85,9 @@ RGB checkedRGB(const ParsedParameter& p, size_t i, SpectrumType type) {
 RGB blackbodyRGB(const ParsedParameter& p, float kelvin, float scale, SpectrumType type) {
     if (!(kelvin > 0) || !std::isfinite(kelvin))
         errorAt(p.loc, "blackbody temperature " + fmt(kelvin) + " for '" + p.name + "' must be positive");
+    // The pbrt-v3 [temperature scale] form: a negative scale would give a negative color (found by fuzzing).
+    if (!(scale >= 0) || !std::isfinite(scale))
+        errorAt(p.loc, "blackbody scale " + fmt(scale) + " for '" + p.name + "' must be >= 0");
     if (type == SpectrumType::Illuminant) return blackbodyToRGBUnitLuminance(kelvin) * scale;
     RGB c = blackbodyToRGB(kelvin) * scale;
     return type == SpectrumType::Albedo ? rgbClamp(c, 0.f, 1.f) : c;
@@ -220,6 +223,9 @@ std::optional<RGB> ParameterDictionary::getOneRGB(const std::string& name, Spect
     } else {
         wrongType(*p, "'rgb', 'spectrum' or 'blackbody'");
     }
+    // Finite inputs can still overflow: integrating values near FLT_MAX gives inf (found by fuzzing).
+    if (!result.isFinite())
+        errorAt(p->loc, "the color of '" + p->name + "' overflows (values too large)");
     p->used = true;
     return result;
 }
@@ -349,7 +355,7 @@ std::string ParameterDictionary::toString() const {
     std::string s;
     for (const ParsedParameter& p : params_) {
         if (!s.empty()) s += ' ';
-        s += "\"" + p.type + " " + p.name + "\" [";
+        s += quoteString(p.type + " " + p.name) + " [";  // a name may hold '"' or '\\' (escaped in the file)
         for (float v : p.floats) s += " " + fmt(v);
         for (int v : p.ints) s += " " + std::to_string(v);
         for (const std::string& v : p.strings) s += " " + quoteString(v);

@@ -73,6 +73,8 @@ class ParserTarget {
 //   strings; any other string is a .spd file, read now (path relative to the current file) into floats.
 // - "bool" values accept true/false bare or quoted. Attribute parameters arrive with isDefault = true.
 // - TransformBegin/End reach the target (with a one-time deprecation warning); WorldEnd is ignored.
+// - Files (the scene, Include/Import, .spd) are read through readSceneFileText, whose setSceneFileHook
+//   (host/parser/tokenizer.h) lets a fuzzer or sandbox refuse them: the read then fails with a SceneError.
 void parseFile(ParserTarget* target, const std::string& filename);
 // Parses scene text; `name` is used in error locations. Relative paths resolve against `baseDir`.
 void parseString(ParserTarget* target, const std::string& text, const std::string& name = "<string>",

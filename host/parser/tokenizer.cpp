@@ -57,9 +57,18 @@ inline bool isDigit(char c) { return c >= '0' && c <= '9'; }
 // Characters that may continue a number or a bare word ("1e-5", "-.5", "WorldBegin").
 inline bool isWordChar(char c) { return isAlpha(c) || isDigit(c) || c == '.' || c == '+' || c == '-'; }
 
+SceneFileHook sceneFileHook = nullptr;
+
 }  // namespace
 
+SceneFileHook setSceneFileHook(SceneFileHook hook) {
+    SceneFileHook previous = sceneFileHook;
+    sceneFileHook = hook;
+    return previous;
+}
+
 bool readSceneFileText(const std::string& path, std::string* out) {
+    if (sceneFileHook) return sceneFileHook(path, out);
     bool gz = endsWith(path, ".gz");
     if (!gz) {
         // gzip magic bytes: a compressed file without the .gz suffix still reads.

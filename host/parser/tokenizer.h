@@ -48,6 +48,14 @@ class Tokenizer {
 };
 
 // Reads a whole file, inflating it if it is gzip-compressed. Returns false when it cannot be opened or read.
+// Every file the parser reads (parseFile, Include/Import, .spd spectra) comes through here.
 bool readSceneFileText(const std::string& path, std::string* out);
+
+// A hook that replaces readSceneFileText's disk access: it returns false (the file "cannot be opened") or fills
+// `out`. The fuzz targets install one that refuses every path, so no input can make the parser open /dev/zero
+// or a huge file. nullptr (the default) reads from disk.
+using SceneFileHook = bool (*)(const std::string& path, std::string* out);
+// Installs `hook` and returns the previous one. Process-wide: install it before parsing starts, not during.
+SceneFileHook setSceneFileHook(SceneFileHook hook);
 
 }  // namespace lc

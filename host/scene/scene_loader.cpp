@@ -1,6 +1,7 @@
 #include "host/scene/scene_loader.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -50,7 +51,12 @@ class SceneBuilder : public ParserTarget {
     // --- Options block ---
     void option(const std::string& name, const std::string& value, FileLoc loc) override {
         if (name == "seed") {
-            seed_ = uint64_t(std::stoll(value));
+            // An integer, as pbrt-v4's Option "integer seed" (from_chars: no exceptions, no locale).
+            long long v = 0;
+            auto r = std::from_chars(value.data(), value.data() + value.size(), v);
+            if (r.ec != std::errc() || r.ptr != value.data() + value.size())
+                errorAt(loc, "Option \"seed\" needs an integer, got \"" + value + "\"");
+            seed_ = uint64_t(v);
         } else if (name == "disablepixeljitter" || name == "disabletexturefiltering" ||
                    name == "disablewavelengthjitter" || name == "wavefront" || name == "rendercoordsys" ||
                    name == "forcediffuse" || name == "displacementedgescale" || name == "msereferenceimage" ||
@@ -336,7 +342,9 @@ class SceneBuilder : public ParserTarget {
             else
                 scene_->geometry.addShape(shape, std::move(attrs));
         }
-        if (gs_.areaLight) gs_.areaLight->params.checkUnused();
+        // A shape that made no primitives (a mesh of zero-area triangles, dropped with a warning) created no
+        // light, so its area light's parameters were never read: they are not misspelled.
+        if (gs_.areaLight && !shapes.empty()) gs_.areaLight->params.checkUnused();
         dict.checkUnused();
     }
     void objectBegin(const std::string& name, FileLoc loc) override {

@@ -130,6 +130,12 @@ std::vector<std::shared_ptr<Shape>> makeLoopSubdiv(const ParameterDictionary& pa
     std::vector<int> indices = params.getIntArray("indices");
     MeshLocations locs = meshLocations(params, ctx.loc);
     if (levels < 0) errorAt(params.locationOf("levels"), "loopsubdiv: \"integer levels\" must not be negative");
+    // Each level quadruples the faces: refuse meshes beyond 2^24 faces up front rather than run out of memory.
+    constexpr double kMaxFaces = double(1 << 24);
+    double faces = double(indices.size() / 3) * std::pow(4.0, double(levels));
+    if (faces > kMaxFaces)
+        errorAt(params.locationOf("levels"), "loopsubdiv: " + std::to_string(levels) + " levels would make " +
+                                                 std::to_string(faces) + " faces (more than 2^24)");
     return single(createLoopSubdiv(P, indices, levels, ctx.renderFromObject, ctx.reverseOrientation, locs));
 }
 
