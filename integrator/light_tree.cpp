@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <tuple>
 
 #include "host/core/rng.h"
 
@@ -156,22 +157,25 @@ class LightTreeBuilder {
             nearest.assign(n, -1);
             tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
                 for (size_t i = r.begin(); i < r.end(); ++i) {
-                    // Candidates in ascending j; on ties the smallest j wins (deterministic).
+                    // Ties are broken by a key of the pair alone, (|i - j|, min(i, j) & 1, min(i, j)), so all
+                    // pairs are strictly ordered: the smallest pair is always mutual (at least one merge per
+                    // round, even if every metric is +inf) and equal metrics (lights at one point, dark lights,
+                    // one direction) pair up as (0,1), (2,3), ... instead of all choosing the same neighbour,
+                    // which made the build quadratic (found by the stress suite).
                     float best = kInfinity;
-                    for (size_t d = size_t(window); d-- > 0;) {
-                        if (i < d + 1) continue;
-                        float m = metric[(i - d - 1) * window + d];
-                        if (m < best) {
+                    auto key = [i](size_t j) {
+                        size_t lo = std::min(i, j);
+                        return std::make_tuple(std::max(i, j) - lo, lo & 1, lo);
+                    };
+                    auto consider = [&](float m, size_t j) {
+                        if (m < best || (m == best && (nearest[i] < 0 || key(j) < key(size_t(nearest[i]))))) {
                             best = m;
-                            nearest[i] = int(i - d - 1);
+                            nearest[i] = int(j);
                         }
-                    }
-                    for (size_t d = 0; d < size_t(window) && i + 1 + d < n; ++d) {
-                        float m = metric[i * window + d];
-                        if (m < best) {
-                            best = m;
-                            nearest[i] = int(i + 1 + d);
-                        }
+                    };
+                    for (size_t d = 0; d < size_t(window); ++d) {
+                        if (i >= d + 1) consider(metric[(i - d - 1) * window + d], i - d - 1);
+                        if (i + 1 + d < n) consider(metric[i * window + d], i + 1 + d);
                     }
                 }
             });

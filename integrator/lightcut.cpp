@@ -139,10 +139,14 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     bool lastEstimated = false;  // whether the last evalRep used the ratio
     auto evalRep = [&](uint32_t light, float bound, const RGB& clusterIntensity) {
         lastEstimated = false;
+        // M G per channel, from the representative at unit intensity: dividing its estimate by its intensity
+        // would zero every channel the representative lacks for the whole cluster (found by the stress suite).
         const VPL& v = vpls_.lights[light];
-        RGB u = vplUnshadowed(v, sp, minDist2);
-        if (u.isBlack()) return RGB(0.f);
-        RGB mg = u / v.intensity;  // M G per channel
+        if (v.intensity.isBlack()) return RGB(0.f);
+        VPL unit = v;
+        unit.intensity = RGB(1.f);
+        RGB mg = vplUnshadowed(unit, sp, minDist2);
+        if (mg.isBlack()) return RGB(0.f);
         if (settings_.adaptiveShadow > 0 && st.shadowRays >= kMinTested) {
             float limit = bound >= 0 ? bound : (mg * clusterIntensity).luminance();
             if (limit <= settings_.adaptiveShadow * threshold()) {

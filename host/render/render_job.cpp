@@ -10,6 +10,7 @@
 
 #include "host/integrators/integrator.h"
 #include "host/render/progress.h"
+#include "host/scene/interaction.h"
 
 namespace lc {
 
@@ -38,6 +39,7 @@ static std::string partialName(const std::string& path) {
 RenderResult renderScene(Scene& scene, const RenderOptions& options, const std::atomic<bool>* cancel) {
     RenderResult result;
     auto t1 = std::chrono::steady_clock::now();
+    rayOffsetFloor() = scene.rayOffsetFloor;  // before the integrator's preprocessing traces rays
     std::unique_ptr<Integrator> integrator = createIntegrator(scene.integrator, scene);
     int nThreads = options.nThreads > 0 ? options.nThreads : int(std::max(1u, std::thread::hardware_concurrency()));
     const PixelBounds& b = scene.film->bounds();

@@ -23,10 +23,20 @@ struct MediumInterface {
     bool isTransition() const { return inside != outside; }
 };
 
+// The smallest coordinate scale the ray offset assumes: 1, or the scene's extent in render space when that is
+// smaller. renderScene sets it from Scene::rayOffsetFloor before each render (written only between renders):
+// float hit points carry errors relative to the vertices' magnitudes, which are at most the extent, so a scene
+// of size 1e-6 gets offsets of its own size instead of an absolute 1e-4 (found by the stress suite).
+inline float& rayOffsetFloor() {
+    static float floor = 1;
+    return floor;
+}
+
 // Offsets a ray origin along the geometric normal to escape self-intersection; the offset scales with |p|
-// (a relative epsilon, so scenes far from the origin still work).
+// (a relative epsilon; render space is centred on the camera, so scenes far from the origin keep small
+// coordinates) with the floor above.
 inline Point3 offsetRayOrigin(const Point3& p, const Normal3& ng, const Vec3& w) {
-    float scaleP = std::max(maxComponent(vabs(p)), 1.f);
+    float scaleP = std::max(maxComponent(vabs(p)), rayOffsetFloor());
     float eps = 1e-4f * scaleP;
     Vec3 off = ng * eps;
     return dot(w, ng) < 0 ? p - off : p + off;

@@ -37,6 +37,7 @@ class Scene {
     std::unique_ptr<Sampler> sampler;
     SceneEntity integrator;                          // the Integrator directive (default: volpath)
     Distribution1D lightDistribution;                // lights chosen in proportion to their power
+    float rayOffsetFloor = 1;                        // min(1, largest geometry coordinate): interaction.h
     bool hasMedia = false;                           // any medium in the scene (camera or interface)
     std::string colorSpace = "srgb";                 // the film's RGB space (ColorSpace before WorldBegin)
 

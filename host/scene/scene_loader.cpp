@@ -157,6 +157,10 @@ class SceneBuilder : public ParserTarget {
         requireOptionsBlock("Camera", loc);
         camera_ = SceneEntity{name, ParameterDictionary(std::move(params), loc), loc};
         cameraFromWorld_ = {gs_.ctm[0], gs_.ctm[1]};
+        // Render space is world space translated to the camera's position (pbrt-v4's default "cameraworld"):
+        // a scene far from the origin gets small coordinates again, so float hit points and ray offsets stay
+        // accurate. The camera position comes from the stored inverse (for LookAt: the eye point, exactly).
+        renderFromWorld_ = lc::translate(-inverse(gs_.ctm[0]).applyPoint(Point3(0, 0, 0)));
         cameraMedium_ = gs_.outsideMedium;
         namedCoordinateSystems_["camera"] = {inverse(gs_.ctm[0]), inverse(gs_.ctm[1])};
     }
@@ -188,7 +192,7 @@ class SceneBuilder : public ParserTarget {
         std::string type = dict.getOneString("type", "");
         if (type.empty()) errorAt(loc, "MakeNamedMedium \"" + name + "\" needs a \"string type\"");
         if (media_.count(name)) errorAt(loc, "medium \"" + name + "\" is defined twice");
-        auto medium = createMedium(type, dict, gs_.ctm[0], loc);
+        auto medium = createMedium(type, dict, toRender(gs_.ctm[0]), loc);
         dict.checkUnused();
         media_[name] = medium;
         scene_->media.push_back(medium);
@@ -236,7 +240,7 @@ class SceneBuilder : public ParserTarget {
         requireWorldBlock("Texture", loc);
         ParameterDictionary dict(std::move(params), loc);
         addDefaults(dict, "texture");
-        TextureCreateContext ctx{gs_.ctm[0], baseDir_, &scene_->textures};
+        TextureCreateContext ctx{toRender(gs_.ctm[0]), baseDir_, &scene_->textures};
         if (type == "float") {
             if (scene_->textures.floats.count(name)) warn(loc, "float texture \"" + name + "\" redefined");
             scene_->textures.floats[name] = createFloatTexture(texClass, dict, ctx);
@@ -279,7 +283,7 @@ class SceneBuilder : public ParserTarget {
         ParameterDictionary dict(std::move(params), loc);
         addDefaults(dict, "light");
         if (gs_.ctm[0] != gs_.ctm[1]) warnOnce(loc, "animated lights are placed at their start transform");
-        auto light = createLight(name, dict, LightCreateContext{gs_.ctm[0], baseDir_, loc});
+        auto light = createLight(name, dict, LightCreateContext{toRender(gs_.ctm[0]), baseDir_, loc});
         dict.checkUnused();
         if (light->type() == LightType::Infinite) scene_->infiniteLights.push_back(light.get());
         scene_->lights.push_back(light);
@@ -303,7 +307,9 @@ class SceneBuilder : public ParserTarget {
         ParameterDictionary dict(std::move(params), loc);
         addDefaults(dict, "shape");
         bool animated = gs_.ctm[0] != gs_.ctm[1];
-        ShapeCreateContext ctx{animated ? Transform() : gs_.ctm[0], gs_.reverseOrientation, baseDir_, loc};
+        // Shapes of an object definition stay in the object's space: the instance carries render space.
+        Transform objectToTarget = currentObject_ ? gs_.ctm[0] : toRender(gs_.ctm[0]);
+        ShapeCreateContext ctx{animated ? Transform() : objectToTarget, gs_.reverseOrientation, baseDir_, loc};
         if (animated && gs_.ctm[0].swapsHandedness()) ctx.reverseOrientation = !ctx.reverseOrientation;
         std::vector<std::shared_ptr<Shape>> shapes = createShapes(name, dict, ctx);
         if (dict.has("alpha")) {
@@ -327,7 +333,8 @@ class SceneBuilder : public ParserTarget {
                     errorAt(loc, "animated area lights are not supported");
                 } else {
                     auto lights = createDiffuseAreaLights(gs_.areaLight->params, shape,
-                                                          LightCreateContext{gs_.ctm[0], baseDir_, gs_.areaLight->loc});
+                                                          LightCreateContext{toRender(gs_.ctm[0]), baseDir_,
+                                                                             gs_.areaLight->loc});
                     for (auto& l : lights) {
                         attrs.areaLights.push_back(l.get());
                         scene_->lights.push_back(l);
@@ -337,8 +344,9 @@ class SceneBuilder : public ParserTarget {
             if (currentObject_)
                 scene_->geometry.addShapeToObject(currentObject_->id, shape, std::move(attrs));
             else if (animated)
-                scene_->geometry.addAnimatedShape(shape, std::move(attrs),
-                                                  AnimatedTransform{gs_.ctm[0], gs_.ctm[1], time0_, time1_});
+                scene_->geometry.addAnimatedShape(
+                    shape, std::move(attrs),
+                    AnimatedTransform{toRender(gs_.ctm[0]), toRender(gs_.ctm[1]), time0_, time1_});
             else
                 scene_->geometry.addShape(shape, std::move(attrs));
         }
@@ -365,7 +373,8 @@ class SceneBuilder : public ParserTarget {
         if (currentObject_) errorAt(loc, "ObjectInstance inside an object definition");
         auto it = objects_.find(name);
         if (it == objects_.end()) errorAt(loc, "object \"" + name + "\" is not defined");
-        scene_->geometry.addObjectInstance(it->second.id, AnimatedTransform{gs_.ctm[0], gs_.ctm[1], time0_, time1_});
+        scene_->geometry.addObjectInstance(
+            it->second.id, AnimatedTransform{toRender(gs_.ctm[0]), toRender(gs_.ctm[1]), time0_, time1_});
     }
 
     void endOfFiles() override {
@@ -402,8 +411,8 @@ class SceneBuilder : public ParserTarget {
         cs.shutterClose = camera_.params.getOneFloat("shutterclose", 1.f);
         if (cs.shutterClose < cs.shutterOpen)
             errorAt(camera_.params.locationOf("shutterclose"), "\"shutterclose\" precedes \"shutteropen\"");
-        AnimatedTransform renderFromCamera{inverse(cameraFromWorld_.first), inverse(cameraFromWorld_.second),
-                                           time0_, time1_};
+        AnimatedTransform renderFromCamera{renderFromWorld_ * inverse(cameraFromWorld_.first),
+                                           renderFromWorld_ * inverse(cameraFromWorld_.second), time0_, time1_};
         const Medium* cameraMedium = findMedium(cameraMedium_, camera_.loc);
         if (cameraMedium) scene_->hasMedia = true;
         scene_->camera = createCamera(camera_.name, camera_.params, renderFromCamera, cs, cameraMedium, camera_.loc);
@@ -418,6 +427,11 @@ class SceneBuilder : public ParserTarget {
             scene_->geometry.commit();
         } catch (const std::runtime_error& e) {
             errorAt(FileLoc{filename}, std::string("building the ray-tracing acceleration structure: ") + e.what());
+        }
+        Bounds3 b = scene_->geometry.bounds();
+        if (!b.empty()) {
+            float extent = std::max(maxComponent(vabs(b.pMin)), maxComponent(vabs(b.pMax)));
+            scene_->rayOffsetFloor = std::clamp(extent, 1e-30f, 1.f);
         }
         scene_->finalize();
     }
@@ -444,6 +458,8 @@ class SceneBuilder : public ParserTarget {
     SceneEntity sampler_{"zsobol", {}, {}};
     SceneEntity filter_{"gaussian", {}, {}};
     std::pair<Transform, Transform> cameraFromWorld_;
+    Transform renderFromWorld_;  // translation by minus the camera position (see camera())
+    Transform toRender(const Transform& worldFromObject) const { return renderFromWorld_ * worldFromObject; }
     std::string cameraMedium_;
 };
 

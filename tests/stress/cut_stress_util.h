@@ -1,0 +1,170 @@
+// Helpers of the integrator-level stress tests: VPL sets that break naive code, fixed-seed shading points on
+// the mock host, the brute-force sum in double, and the check of a cut against it with both tree builders.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "integrator/lightcut.h"
+#include "integrator/vpl_generator.h"
+#include "tests/integrator/mock_host.h"
+
+namespace lc::test {
+
+constexpr size_t kMillion = 1000000;
+
+// Lights spread over a ceiling-like slab above receivers at z = 0 (as tests/integrator/test_lightcut.cpp), all
+// four kinds; `intensityOf(i, rng)` gives each light's scalar intensity.
+inline VPLSet slabVPLs(size_t n, uint64_t seed, const std::function<float(size_t, RNG&)>& intensityOf) {
+    VPLSet s;
+    s.minDist2 = 1e-4f;
+    s.lights.resize(n);
+    RNG rng(seed);
+    for (size_t i = 0; i < n; ++i) {
+        VPL& v = s.lights[i];
+        int k = int(i % 10);
+        v.kind = k < 6   ? VPLKind::Oriented
+                 : k < 8 ? VPLKind::Omni
+                 : k < 9 ? VPLKind::Spot
+                         : VPLKind::Directional;
+        v.p = Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 2 + rng.uniform());
+        v.n = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, -1));
+        float scale = intensityOf(i, rng);
+        v.intensity = RGB(0.5f + rng.uniform(), 0.5f + rng.uniform(), 0.5f + rng.uniform()) * scale;
+        if (v.kind == VPLKind::Spot) {
+            v.cosFalloffEnd = std::cos(radians(40));
+            v.cosFalloffStart = std::cos(radians(30));
+        }
+    }
+    return s;
+}
+
+// A receiver: position, normal, direction toward the viewer (a Lambertian surface of the mock host).
+struct Receiver {
+    Point3 p;
+    Normal3 n;
+    Vec3 wo;
+};
+
+// Receivers on the floor z = 0 under the slab, normals tilted up to ~45 degrees, wo on the normal's side.
+inline std::vector<Receiver> floorReceivers(int count, uint64_t seed) {
+    std::vector<Receiver> r;
+    RNG rng(seed);
+    for (int i = 0; i < count; ++i) {
+        Normal3 n = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, 1.f));
+        Vec3 wo = normalize(n + Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, 0.2f));
+        r.push_back({Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 0), n, wo});
+    }
+    return r;
+}
+
+inline bool finiteNonNegative(const RGB& c) {
+    for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(c[k]) || c[k] < 0) return false;
+    return true;
+}
+
+// What one case measured, over both builders and all receivers.
+struct CutCaseResult {
+    double worstRatio = 0;   // max |cut - brute| / errorBound over points with a nonzero bound
+    double meanCutSize = 0;
+    double meanBrute = 0;    // mean brute-force luminance (to see the case is not trivially dark)
+    int points = 0, violations = 0;
+};
+
+// Brute force in double: every VPL, its visibility through the mock host.
+inline std::vector<std::array<double, 3>> bruteForce(const VPLSet& vpls, const std::vector<Receiver>& rs,
+                                                     const ManyLightHost& host) {
+    std::vector<std::array<double, 3>> out(rs.size());
+    tbb::parallel_for(size_t(0), rs.size(), [&](size_t i) {
+        LambertSurface surf(rs[i].n, RGB(0.7f, 0.5f, 0.3f), rs[i].wo);
+        ShadingPoint sp;
+        sp.p = rs[i].p;
+        sp.ng = sp.ns = rs[i].n;
+        sp.wo = rs[i].wo;
+        sp.surface = &surf;
+        double s[3] = {0, 0, 0};
+        for (const VPL& v : vpls.lights) {
+            RGB u = vplUnshadowed(v, sp, vpls.minDist2);
+            if (u.isBlack() || !vplVisible(v, sp, host)) continue;
+            for (int k = 0; k < 3; ++k) s[k] += u[k];
+        }
+        out[i] = {s[0], s[1], s[2]};
+    });
+    return out;
+}
+
+inline double luminance(const std::array<double, 3>& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+
+// Builds the forest with `builder`, validates every tree, and evaluates a cut at every receiver: finite, >= 0,
+// and |lum(cut) - lum(brute)| <= errorBound (the estimate and the truth of every cluster of the cut lie in
+// [0, its bound]) plus float tolerance: 0.1% of the bound (the bound is rounded outward, but the estimate is a
+// float sum) and 1e-5 of the brute-force value (float accumulation over a cut of <= 1000 terms).
+inline CutCaseResult checkCuts(const VPLSet& vpls, const std::vector<Receiver>& rs, const ManyLightHost& host,
+                               TreeBuilder builder, const LightcutSettings& base = LightcutSettings()) {
+    CutCaseResult res;
+    if (builder == TreeBuilder::BottomUp && vpls.lights.size() > 4096) {
+        // Fail fast where the full build would not finish: on the first 4096 lights (the same configuration) a
+        // bottom-up tree is at most ~33 deep (measured over these cases); one that merges a pair per round
+        // (StressCutsBottomUp.TiedMetricsGiveABalancedTree) is ~2000 deep and would need hours at full size.
+        VPLSet prefix = vpls;
+        prefix.lights.resize(4096);
+        LightForest small = LightForest::build(prefix, builder, 7);
+        bool balanced = true;
+        for (int k = 0; k < kVPLKindCount; ++k) {
+            int depth = small.trees[size_t(k)].depth();
+            balanced &= depth <= 64;
+            EXPECT_LE(depth, 64) << "bottom-up tree of kind " << k << " over 4096 lights: skipping the full build";
+        }
+        if (!balanced) return res;
+    }
+    std::vector<std::array<double, 3>> brute = bruteForce(vpls, rs, host);
+    LightForest forest = LightForest::build(vpls, builder, 7);
+    for (int k = 0; k < kVPLKindCount; ++k) EXPECT_EQ(forest.trees[size_t(k)].validate(vpls), "") << "kind " << k;
+    LightcutSettings s = base;
+    s.builder = builder;
+    LightcutEvaluator cuts(vpls, forest, host, s, 0.f);
+    double cutSum = 0, bruteSum = 0;
+    for (size_t i = 0; i < rs.size(); ++i) {
+        LambertSurface surf(rs[i].n, RGB(0.7f, 0.5f, 0.3f), rs[i].wo);
+        ShadingPoint sp;
+        sp.p = rs[i].p;
+        sp.ng = sp.ns = rs[i].n;
+        sp.wo = rs[i].wo;
+        sp.surface = &surf;
+        CutStats st;
+        RGB est = cuts.evaluate(sp, &st);
+        EXPECT_TRUE(finiteNonNegative(est)) << "point " << i << ": " << est.r << " " << est.g << " " << est.b;
+        EXPECT_TRUE(std::isfinite(st.errorBound) && st.errorBound >= 0)
+            << "point " << i << ": bound " << st.errorBound;
+        EXPECT_LE(st.cutSize, s.maxCutSize) << "point " << i;
+        double truth = luminance(brute[i]);
+        double err = std::abs(double(est.luminance()) - truth);
+        double allowed = double(st.errorBound) * 1.001 + 1e-5 * truth;
+        bool ok = err <= allowed;
+        res.violations += !ok;
+        EXPECT_TRUE(ok) << "point " << i << " (" << rs[i].p.x << ", " << rs[i].p.y << ", " << rs[i].p.z
+                        << "): cut " << est.luminance() << ", brute " << truth << ", error " << err
+                        << " > bound " << st.errorBound << " (cut size " << st.cutSize << ")";
+        if (st.errorBound > 0) res.worstRatio = std::max(res.worstRatio, err / st.errorBound);
+        cutSum += st.cutSize;
+        bruteSum += truth;
+        ++res.points;
+    }
+    res.meanCutSize = cutSum / std::max(1, res.points);
+    res.meanBrute = bruteSum / std::max(1, res.points);
+    ::testing::Test::RecordProperty("worst_error_over_bound", std::to_string(res.worstRatio));
+    ::testing::Test::RecordProperty("mean_cut_size", std::to_string(res.meanCutSize));
+    std::printf("[stress] worst |cut - brute| / bound %.4g, mean cut size %.1f, mean brute luminance %.4g, "
+                "%d points, %d violations\n",
+                res.worstRatio, res.meanCutSize, res.meanBrute, res.points, res.violations);
+    return res;
+}
+
+}  // namespace lc::test
