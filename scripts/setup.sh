@@ -8,6 +8,8 @@ preset="${1:-release}"
 packages=(g++ cmake ninja-build pkg-config zlib1g-dev libembree-dev libtbb-dev libopenimageio-dev
           libopencolorio-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libassimp-dev libgtest-dev
           libopenvdb-dev libnanovdb-dev libboost-iostreams-dev)
+# The sanitizer preset builds with clang (libFuzzer needs it); libclang-rt-14-dev holds the runtimes.
+if [ "$preset" = asan ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -21,5 +23,10 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs="$(nproc)"
+# A build folder configured with another compiler (an older gcc asan build) cannot switch in place.
+cache="build/$preset/CMakeCache.txt"
+if [ "$preset" = asan ] && [ -f "$cache" ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++-14' "$cache"; then
+  rm -rf "build/$preset/CMakeCache.txt" "build/$preset/CMakeFiles"
+fi
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset" -j "$jobs"
