@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <functional>
 #include <string>
@@ -17,7 +19,13 @@
 
 namespace lc::test {
 
-constexpr size_t kMillion = 1000000;
+// 10^6 lights per case; LC_STRESS_LIGHTS overrides the count (CI's sanitizer run uses 2.5x10^5, where ASan
+// makes a 10^6-light bottom-up case take up to ~80 s against the 120 s timeout).
+inline size_t stressLightCount() {
+    const char* e = std::getenv("LC_STRESS_LIGHTS");
+    return e ? std::max<size_t>(size_t(std::atoll(e)), 8192) : 1000000;
+}
+inline const size_t kStressLights = stressLightCount();
 
 // Lights spread over a ceiling-like slab above receivers at z = 0 (as tests/integrator/test_lightcut.cpp), all
 // four kinds; `intensityOf(i, rng)` gives each light's scalar intensity.

@@ -44,7 +44,7 @@ class StressCuts : public ::testing::TestWithParam<TreeBuilder> {
 }  // namespace
 
 TEST_P(StressCuts, EqualIntensities) {
-    VPLSet vpls = slabVPLs(kMillion, 1, equal);
+    VPLSet vpls = slabVPLs(kStressLights, 1, equal);
     CutCaseResult r = check(vpls, floorReceivers(kReceivers, 11), shadowingHost());
     EXPECT_GT(r.meanBrute, 0);
 }
@@ -52,21 +52,21 @@ TEST_P(StressCuts, EqualIntensities) {
 // Intensities log-uniform over 24 decades: sums, representative choice and thresholds must not overflow or
 // lose the bright lights.
 TEST_P(StressCuts, LogUniformIntensities1em12To1e12) {
-    VPLSet vpls = slabVPLs(kMillion, 2, [](size_t, RNG& rng) { return std::pow(10.f, rng.uniform() * 24 - 12); });
+    VPLSet vpls = slabVPLs(kStressLights, 2, [](size_t, RNG& rng) { return std::pow(10.f, rng.uniform() * 24 - 12); });
     CutCaseResult r = check(vpls, floorReceivers(kReceivers, 12), shadowingHost());
     EXPECT_GT(r.meanBrute, 0);
 }
 
 // Every light at one point: zero-size boxes at every level, cluster metric 0 everywhere (ties).
 TEST_P(StressCuts, LightsAtOnePoint) {
-    VPLSet vpls = slabVPLs(kMillion, 3, equal);
+    VPLSet vpls = slabVPLs(kStressLights, 3, equal);
     for (VPL& v : vpls.lights) v.p = Point3(0.3f, -0.2f, 2.5f);
     CutCaseResult r = check(vpls, floorReceivers(kReceivers, 13), shadowingHost());
     EXPECT_GT(r.meanBrute, 0);
 }
 
 TEST_P(StressCuts, ZeroIntensities) {
-    VPLSet vpls = slabVPLs(kMillion, 4, [](size_t, RNG&) { return 0.f; });
+    VPLSet vpls = slabVPLs(kStressLights, 4, [](size_t, RNG&) { return 0.f; });
     CutCaseResult r = check(vpls, floorReceivers(kReceivers, 14), shadowingHost());
     EXPECT_EQ(r.meanBrute, 0);
     EXPECT_EQ(r.worstRatio, 0);
@@ -74,7 +74,7 @@ TEST_P(StressCuts, ZeroIntensities) {
 
 // Half the lights (at random) have zero intensity: representatives must come from the lit half.
 TEST_P(StressCuts, MixedZeroAndNonzeroIntensities) {
-    VPLSet vpls = slabVPLs(kMillion, 5, [](size_t, RNG& rng) { return rng.uniform() < 0.5f ? 0.f : 2e-6f; });
+    VPLSet vpls = slabVPLs(kStressLights, 5, [](size_t, RNG& rng) { return rng.uniform() < 0.5f ? 0.f : 2e-6f; });
     CutCaseResult r = check(vpls, floorReceivers(kReceivers, 15), shadowingHost());
     EXPECT_GT(r.meanBrute, 0);
 }
@@ -82,7 +82,7 @@ TEST_P(StressCuts, MixedZeroAndNonzeroIntensities) {
 // Every oriented and spot light shares one normal / axis exactly (zero-angle cones at every level), and every
 // directional light one direction (their bottom-up metric is then 0 for every pair: ties).
 TEST_P(StressCuts, CoincidentNormals) {
-    VPLSet vpls = slabVPLs(kMillion, 6, equal);
+    VPLSet vpls = slabVPLs(kStressLights, 6, equal);
     Vec3 axis = normalize(Vec3(0.3f, 0.2f, -1));
     for (VPL& v : vpls.lights) v.n = axis;
     CutCaseResult r = check(vpls, floorReceivers(kReceivers, 16), shadowingHost());
@@ -92,7 +92,7 @@ TEST_P(StressCuts, CoincidentNormals) {
 // Pairs of oriented lights at the same spot with opposite normals (+n, -n): merged cones are the whole sphere
 // from the first level; receivers below and above see one light of each pair.
 TEST_P(StressCuts, OppositeNormalPairs) {
-    VPLSet vpls = slabVPLs(kMillion, 7, equal);
+    VPLSet vpls = slabVPLs(kStressLights, 7, equal);
     for (size_t i = 0; i < vpls.lights.size(); ++i) {
         VPL& v = vpls.lights[i];
         v.kind = VPLKind::Oriented;
@@ -107,7 +107,7 @@ TEST_P(StressCuts, OppositeNormalPairs) {
 
 // Opposite normals at one point: half the lights face +n, half -n, all at one spot.
 TEST_P(StressCuts, OppositeNormalsAtOnePoint) {
-    VPLSet vpls = slabVPLs(kMillion, 8, equal);
+    VPLSet vpls = slabVPLs(kStressLights, 8, equal);
     Vec3 axis = normalize(Vec3(-0.2f, 0.1f, -1));
     for (size_t i = 0; i < vpls.lights.size(); ++i) {
         VPL& v = vpls.lights[i];
@@ -122,7 +122,7 @@ TEST_P(StressCuts, OppositeNormalsAtOnePoint) {
 // Oriented, spot and directional lights with axes exactly +z or -z: the frames and cross(z, axis) of naive
 // cone code degenerate here (and the directional lights tie in the bottom-up metric).
 TEST_P(StressCuts, AxesAlongPlusMinusZ) {
-    VPLSet vpls = slabVPLs(kMillion, 9, equal);
+    VPLSet vpls = slabVPLs(kStressLights, 9, equal);
     for (size_t i = 0; i < vpls.lights.size(); ++i) vpls.lights[i].n = Vec3(0, 0, (i / 10) % 2 ? 1.f : -1.f);
     CutCaseResult r = check(vpls, floorAndCeilingReceivers(kReceivers, 19), shadowingHost());
     EXPECT_GT(r.meanBrute, 0);
@@ -134,12 +134,12 @@ TEST_P(StressCuts, AxesAlongPlusMinusZ) {
 TEST_P(StressCuts, ReceiversExactlyOnVPLs) {
     for (float minDist2 : {1e-4f, 0.f}) {
         SCOPED_TRACE("minDist2 " + std::to_string(minDist2));
-        VPLSet vpls = slabVPLs(kMillion, 10, equal);
+        VPLSet vpls = slabVPLs(kStressLights, 10, equal);
         vpls.minDist2 = minDist2;
         std::vector<Receiver> rs;
         RNG rng(20);
         for (int i = 0; i < kReceivers / 2; ++i) {
-            const VPL& v = vpls.lights[size_t(rng.uniform() * float(kMillion)) % kMillion];
+            const VPL& v = vpls.lights[size_t(rng.uniform() * float(kStressLights)) % kStressLights];
             if (v.kind == VPLKind::Directional) continue;
             // Facing up (toward the lights above) or down (toward the lights below and the floor).
             Normal3 nrm = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, i % 2 ? 1.f : -1.f));
