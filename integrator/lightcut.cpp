@@ -64,7 +64,8 @@ float clusterErrorBound(const ClusterInfo& c, VPLKind kind, const ShadingPoint& 
     if (kind == VPLKind::Directional) {
         // Light arrives from -travel direction: the cone of incident directions is the negated cone.
         // Widened by ~1e-6 rad for the rounding of the frame change (bounds/README.md).
-        DirectionCone incident{s.frame().toLocal(-c.cone.axis), c.cone.cosHalfAngle > -1 ? c.cone.cosHalfAngle - 1e-6f : -1.f};
+        float cosHalf = c.cone.cosHalfAngle > -1 ? c.cone.cosHalfAngle - 1e-6f : -1.f;
+        DirectionCone incident{s.frame().toLocal(-c.cone.axis), cosHalf};
         return materialBound(s.lobes(), s.woLocal(), incident) * intensity;
     }
     // The float fast paths of bounds/fast_bounds.h: never below the exact double bounds, a few 1e-6 above.
@@ -74,10 +75,11 @@ float clusterErrorBound(const ClusterInfo& c, VPLKind kind, const ShadingPoint& 
     switch (kind) {
         case VPLKind::Omni: g = 1; break;
         case VPLKind::Oriented: g = cosineBoundConeFast(cosines, c.cone); break;
-        default:
+        default: {
             // Spot: emission <= 1 inside the cone of emission cones, 0 outside.
-            g = (c.cone.cosHalfAngle <= -1 || cosines.maxCos(c.cone.axis) >= c.cone.cosHalfAngle) ? 1.f
-                                                                                                             : 0.f;
+            bool reachable = c.cone.cosHalfAngle <= -1 || cosines.maxCos(c.cone.axis) >= c.cone.cosHalfAngle;
+            g = reachable ? 1.f : 0.f;
+        }
     }
     if (g == 0) return 0.f;
     float d2 = std::max(minSquaredLengthFast(fromLights), minDist2);
