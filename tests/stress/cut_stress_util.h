@@ -60,6 +60,21 @@ struct Receiver {
     Vec3 wo;
 };
 
+// A receiver as the cut sees it: a Lambertian surface and the shading point that points at it (so neither is
+// copied).
+struct ReceiverShading {
+    LambertSurface surface;
+    ShadingPoint sp;
+    explicit ReceiverShading(const Receiver& r) : surface(r.n, RGB(0.7f, 0.5f, 0.3f), r.wo) {
+        sp.p = r.p;
+        sp.ng = sp.ns = r.n;
+        sp.wo = r.wo;
+        sp.surface = &surface;
+    }
+    ReceiverShading(const ReceiverShading&) = delete;
+    ReceiverShading& operator=(const ReceiverShading&) = delete;
+};
+
 // Receivers on the floor z = 0 under the slab, normals tilted up to ~45 degrees, wo on the normal's side.
 inline std::vector<Receiver> floorReceivers(int count, uint64_t seed) {
     std::vector<Receiver> r;
@@ -91,12 +106,8 @@ inline std::vector<std::array<double, 3>> bruteForce(const VPLSet& vpls, const s
                                                      const ManyLightHost& host) {
     std::vector<std::array<double, 3>> out(rs.size());
     tbb::parallel_for(size_t(0), rs.size(), [&](size_t i) {
-        LambertSurface surf(rs[i].n, RGB(0.7f, 0.5f, 0.3f), rs[i].wo);
-        ShadingPoint sp;
-        sp.p = rs[i].p;
-        sp.ng = sp.ns = rs[i].n;
-        sp.wo = rs[i].wo;
-        sp.surface = &surf;
+        ReceiverShading shading(rs[i]);
+        const ShadingPoint& sp = shading.sp;
         double s[3] = {0, 0, 0};
         for (const VPL& v : vpls.lights) {
             RGB u = vplUnshadowed(v, sp, vpls.minDist2);
@@ -140,12 +151,8 @@ inline CutCaseResult checkCuts(const VPLSet& vpls, const std::vector<Receiver>& 
     LightcutEvaluator cuts(vpls, forest, host, s, 0.f);
     double cutSum = 0, bruteSum = 0;
     for (size_t i = 0; i < rs.size(); ++i) {
-        LambertSurface surf(rs[i].n, RGB(0.7f, 0.5f, 0.3f), rs[i].wo);
-        ShadingPoint sp;
-        sp.p = rs[i].p;
-        sp.ng = sp.ns = rs[i].n;
-        sp.wo = rs[i].wo;
-        sp.surface = &surf;
+        ReceiverShading shading(rs[i]);
+        const ShadingPoint& sp = shading.sp;
         CutStats st;
         RGB est = cuts.evaluate(sp, &st);
         EXPECT_TRUE(finiteNonNegative(est)) << "point " << i << ": " << est.r << " " << est.g << " " << est.b;

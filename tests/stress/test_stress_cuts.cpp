@@ -171,12 +171,8 @@ TEST_P(StressCuts, CoincidentSingleChannelLightsCutOfOneNodeIsExact) {
     int wrong = 0;
     std::string first;
     for (size_t i = 0; i < rs.size(); ++i) {
-        LambertSurface surf(rs[i].n, RGB(0.7f, 0.5f, 0.3f), rs[i].wo);
-        ShadingPoint sp;
-        sp.p = rs[i].p;
-        sp.ng = sp.ns = rs[i].n;
-        sp.wo = rs[i].wo;
-        sp.surface = &surf;
+        ReceiverShading shading(rs[i]);
+        const ShadingPoint& sp = shading.sp;
         CutStats st;
         RGB est = cuts.evaluate(sp, &st);
         EXPECT_EQ(st.cutSize, 1);
