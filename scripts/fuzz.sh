@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang-14 (build/asan, the sanitizer preset), replays fuzz/regressions/, then fuzzes the scene
-# parser and the scene loader for about [seconds] in total (default 60, split between the two targets).
+# Builds the libFuzzer targets with clang-14 (build/asan, the sanitizer preset), replays fuzz/regressions/, then
+# fuzzes the scene parser and the scene loader for about [seconds] in total (default 60, split between them).
 # Exits non-zero when a regression input crashes or libFuzzer finds a crash, leak, timeout or out-of-memory.
 #   scripts/fuzz.sh [seconds]
 # The grown corpus and any crash inputs stay in build/asan/work/<target>/ (the repository is not written).
@@ -12,31 +12,13 @@ case "$seconds" in
   '' | *[!0-9]*) echo "usage: scripts/fuzz.sh [seconds]" >&2; exit 2 ;;
 esac
 
-# Debian 12 packages: clang-14 with its compiler-rt (libclang-rt-14-dev holds libFuzzer and the sanitizer
-# runtimes; libfuzzer-14-dev is not needed), plus what the project itself builds with (as scripts/setup.sh).
-packages=(clang-14 libclang-rt-14-dev
-          cmake ninja-build pkg-config zlib1g-dev libembree-dev libtbb-dev libopenimageio-dev
-          libopencolorio-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libassimp-dev
-          libopenvdb-dev libnanovdb-dev libboost-iostreams-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "fuzz: installing ${missing[*]}" >&2
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
-fi
+source "$root/scripts/common.sh"
+install_missing fuzz "${project_packages[@]}" "${clang_packages[@]}"
 
 # The fuzz targets live in the sanitizer build (preset asan: clang-14, ASan + UBSan, LC_FUZZ), so after
 # `LC_PRESET=asan scripts/test.sh` only the two targets remain to be built.
 build="$root/build/asan"
-# A cache from another compiler cannot be switched to clang in place.
-if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++-14' "$build/CMakeCache.txt"; then
-  rm -rf "$build/CMakeCache.txt" "$build/CMakeFiles"
-fi
+forget_non_clang_cache "$build"
 cmake --preset asan >/dev/null
 cmake --build "$build" --target fuzz_scene_parser fuzz_scene_loader -j "$(nproc)"
 
