@@ -3,8 +3,12 @@
 #include "host/accel/scene_geometry.h"
 
 #include <algorithm>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace lc {
 
@@ -51,6 +55,32 @@ Matrix4 interpolate(const AnimatedTransform& xf, float t) {
     else
         s = t >= xf.time1 ? 1.f : 0.f;
     return lerpMatrix(s, xf.start.matrix(), xf.end.matrix());
+}
+
+// Fills an Embree ray (t in (0, tMax), all masks, no flags). Embree reads origin+tnear and direction+time with
+// 16-byte loads, which cannot forward from four separate 4-byte stores (a stall of a dozen cycles per ray), so
+// each group of four is written with one 16-byte store where SSE is available.
+inline void setEmbreeRay(RTCRay& r, const Ray& ray, float tMax, float time) {
+#if defined(__SSE2__)
+    _mm_store_ps(&r.org_x, _mm_setr_ps(ray.o.x, ray.o.y, ray.o.z, 0.f));
+    _mm_store_ps(&r.dir_x, _mm_setr_ps(ray.d.x, ray.d.y, ray.d.z, time));
+    int tFarBits;
+    std::memcpy(&tFarBits, &tMax, sizeof(tFarBits));
+    _mm_store_si128(reinterpret_cast<__m128i*>(&r.tfar), _mm_setr_epi32(tFarBits, -1, 0, 0));
+#else
+    r.org_x = ray.o.x;
+    r.org_y = ray.o.y;
+    r.org_z = ray.o.z;
+    r.tnear = 0;
+    r.dir_x = ray.d.x;  // not normalized: t is measured in units of |d|, as the caller's tMax
+    r.dir_y = ray.d.y;
+    r.dir_z = ray.d.z;
+    r.time = time;
+    r.tfar = tMax;
+    r.mask = ~0u;
+    r.id = 0;
+    r.flags = 0;
+#endif
 }
 
 void toEmbree(const Matrix4& m, float out[12]) {
@@ -254,18 +284,7 @@ bool SceneGeometry::intersect(const Ray& ray, float tMax, SurfaceInteraction* si
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit rh;
-    rh.ray.org_x = ray.o.x;
-    rh.ray.org_y = ray.o.y;
-    rh.ray.org_z = ray.o.z;
-    rh.ray.dir_x = ray.d.x;  // not normalized: t is measured in units of |d|, as the caller's tMax
-    rh.ray.dir_y = ray.d.y;
-    rh.ray.dir_z = ray.d.z;
-    rh.ray.tnear = 0;
-    rh.ray.tfar = tMax;
-    rh.ray.time = tau;
-    rh.ray.mask = ~0u;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
+    setEmbreeRay(rh.ray, ray, tMax, tau);  // d is not normalized: t is in units of |d|, as the caller's tMax
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
     for (unsigned l = 0; l < RTC_MAX_INSTANCE_LEVEL_COUNT; ++l) rh.hit.instID[l] = RTC_INVALID_GEOMETRY_ID;
@@ -315,18 +334,7 @@ bool SceneGeometry::occluded(const Ray& ray, float tMax) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRay r;
-    r.org_x = ray.o.x;
-    r.org_y = ray.o.y;
-    r.org_z = ray.o.z;
-    r.dir_x = ray.d.x;
-    r.dir_y = ray.d.y;
-    r.dir_z = ray.d.z;
-    r.tnear = 0;
-    r.tfar = tMax;
-    r.time = impl_->embreeTime(ray.time);
-    r.mask = ~0u;
-    r.id = 0;
-    r.flags = 0;
+    setEmbreeRay(r, ray, tMax, impl_->embreeTime(ray.time));
     rtcOccluded1(impl_->scene, &context, &r);
     return r.tfar < 0;  // Embree sets tfar to -inf on a hit
 }

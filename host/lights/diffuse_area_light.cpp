@@ -1,5 +1,6 @@
 #include "host/lights/diffuse_area_light.h"
 
+#include <cmath>
 #include <utility>
 
 #include "host/core/sampling.h"
@@ -21,21 +22,28 @@ RGB DiffuseAreaLight::L(const Point3& p, const Normal3& n, Point2 uv, const Vec3
 // A Lambertian emitter's exitance is pi L per unit area and side.
 RGB DiffuseAreaLight::phi() const { return kPi * (twoSided_ ? 2.f : 1.f) * area_ * scale_ * L_; }
 
+// The sample is built in the returned object and every path returns that object: copying a returned
+// temporary into the optional would store it in 16-byte pieces that straddle the fields, which the caller's
+// field loads then wait on (store-forwarding stalls).
 std::optional<LightLiSample> DiffuseAreaLight::sampleLi(const LightSampleContext& ctx, Point2 u) const {
+    std::optional<LightLiSample> s;
     std::optional<ShapeSample> ss = shape_->sampleFrom(prim_, ctx.p, u);
-    if (!ss || !(ss->pdf > 0)) return std::nullopt;
-    Vec3 d = ss->p - ctx.p;
-    float d2 = lengthSquared(d);
-    if (!(d2 > 0)) return std::nullopt;
-    Vec3 wi = d / std::sqrt(d2);
-    RGB Le = L(ss->p, ss->n, ss->uv, -wi);
-    if (Le.isBlack()) return std::nullopt;
-    LightLiSample s;
-    s.L = Le;
-    s.wi = wi;
-    s.pdf = ss->pdf;
-    s.pLight = ss->p;
-    s.nLight = ss->n;
+    if (!ss || !(ss->pdf > 0)) return s;
+    Vec3 wi = ss->wi;  // the library's shapes give it; others may leave it zero
+    if (wi == Vec3(0.f)) {
+        Vec3 d = ss->p - ctx.p;
+        float d2 = lengthSquared(d);
+        if (!(d2 > 0)) return s;
+        wi = d / std::sqrt(d2);
+    }
+    RGB Le = DiffuseAreaLight::L(ss->p, ss->n, ss->uv, -wi);  // qualified: no virtual call
+    if (Le.isBlack()) return s;
+    s.emplace();
+    s->L = Le;
+    s->wi = wi;
+    s->pdf = ss->pdf;
+    s->pLight = ss->p;
+    s->nLight = ss->n;
     return s;
 }
 

@@ -87,11 +87,27 @@ class BSDF {
                                      TransportMode mode = TransportMode::Radiance,
                                      BxDFReflTransFlags sampleFlags = BxDFReflTransFlags::All) const {
         Vec3 wo = toLocal(woWorld);
-        if (wo.z == 0 || !(bxdf_->flags() & unsigned(sampleFlags))) return std::nullopt;
-        auto bs = bxdf_->sample(wo, uc, u, mode, sampleFlags);
-        if (!bs || bs->f.isBlack() || bs->pdf == 0 || bs->wi.z == 0) return std::nullopt;
-        bs->wi = fromLocal(bs->wi);
+        // One object, built by the BxDF and returned as is: copying the sample into another optional would
+        // store it in pieces that straddle its fields, and the caller's loads would stall on them.
+        std::optional<BSDFSample> bs = wo.z != 0 && (bxdf_->flags() & unsigned(sampleFlags))
+                                           ? bxdf_->sample(wo, uc, u, mode, sampleFlags)
+                                           : std::optional<BSDFSample>();
+        if (!bs || bs->f.isBlack() || bs->pdf == 0 || bs->wi.z == 0)
+            bs.reset();
+        else
+            bs->wi = fromLocal(bs->wi);
         return bs;
+    }
+    // f() and pdf() (all lobes) with one change of frame, as light sampling needs both.
+    RGB fAndPdf(const Vec3& woWorld, const Vec3& wiWorld, float* pdfOut,
+                TransportMode mode = TransportMode::Radiance) const {
+        Vec3 wo = toLocal(woWorld), wi = toLocal(wiWorld);
+        if (wo.z == 0) {
+            *pdfOut = 0;
+            return {};
+        }
+        *pdfOut = bxdf_->pdf(wo, wi, mode, BxDFReflTransFlags::All);
+        return bxdf_->f(wo, wi, mode);
     }
     float pdf(const Vec3& woWorld, const Vec3& wiWorld, TransportMode mode = TransportMode::Radiance,
               BxDFReflTransFlags sampleFlags = BxDFReflTransFlags::All) const {

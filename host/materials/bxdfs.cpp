@@ -25,15 +25,17 @@ RGB DiffuseBxDF::f(const Vec3& wo, const Vec3& wi, TransportMode) const {
 
 std::optional<BSDFSample> DiffuseBxDF::sample(const Vec3& wo, float, Point2 u, TransportMode,
                                               BxDFReflTransFlags sampleFlags) const {
-    if (!allowsReflection(sampleFlags) || wo.z == 0) return std::nullopt;
+    // Built in the returned object (see BSDF::sample).
+    std::optional<BSDFSample> s;
+    if (!allowsReflection(sampleFlags) || wo.z == 0) return s;
     Vec3 wi = cosineOnSide(u, wo.z > 0);
     float pdf = cosineHemispherePdf(absCosTheta(wi));
-    if (pdf == 0) return std::nullopt;
-    BSDFSample s;
-    s.f = r_ * kInvPi;
-    s.wi = wi;
-    s.pdf = pdf;
-    s.flags = kBxDFDiffuseReflection;
+    if (pdf == 0) return s;
+    s.emplace();
+    s->f = r_ * kInvPi;
+    s->wi = wi;
+    s->pdf = pdf;
+    s->flags = kBxDFDiffuseReflection;
     return s;
 }
 

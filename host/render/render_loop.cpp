@@ -39,7 +39,10 @@ void PixelIntegrator::render(RenderContext& ctx) {
                         CameraSample cs;
                         cs.pFilm = Point2(float(x) + 0.5f + fsample.p.x, float(y) + 0.5f + fsample.p.y);
                         cs.time = sampler->get1D();
-                        cs.pLens = sampler->get2D();
+                        if (camera.hasLens())
+                            cs.pLens = sampler->get2D();
+                        else
+                            sampler->skip(2);  // a pinhole ignores pLens; its dimensions stay reserved
                         Ray ray = camera.generateRay(cs);
                         RGB L = li(ray, *sampler, ts, x, y);
                         ctx.film.addSample(x, y, L, fsample.weight);

@@ -7,40 +7,6 @@ namespace lc {
 
 static constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
 
-static uint32_t reverseBits32(uint32_t v) {
-    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
-    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
-    v = ((v >> 4) & 0x0F0F0F0Fu) | ((v & 0x0F0F0F0Fu) << 4);
-    v = ((v >> 8) & 0x00FF00FFu) | ((v & 0x00FF00FFu) << 8);
-    return (v >> 16) | (v << 16);
-}
-
-// Nested uniform (Owen) scramble of a 32-bit fixed-point value, Burley 2020 ("Practical Hash-based Owen
-// Scrambling", JCGT 9(4)): a Laine-Karras style hash on the bit-reversed value.
-// Each step only lets lower bits affect higher ones, so the hash is a bijection of every [0, 2^k).
-static uint32_t laineKarrasPermutation(uint32_t v, uint32_t seed) {
-    v += seed;
-    v ^= v * 0x6c50b47cu;
-    v ^= v * 0xb82f1e52u;
-    v ^= v * 0xc7afe638u;
-    v ^= v * 0x8d22f6e6u;
-    return v;
-}
-static uint32_t owenScramble(uint32_t v, uint32_t seed) {
-    return reverseBits32(laineKarrasPermutation(reverseBits32(v), seed));
-}
-static float toUnitFloat(uint32_t v) { return std::min(float(v) * 0x1p-32f, kOneMinusEpsilon); }
-
-// The first two Sobol dimensions: van der Corput, and the dimension whose generator matrix is Pascal's
-// triangle mod 2 (direction numbers v_j = v_{j-1} ^ (v_{j-1} >> 1)).
-static uint32_t sobolDim0(uint32_t i) { return reverseBits32(i); }
-static uint32_t sobolDim1(uint32_t i) {
-    uint32_t result = 0, v = 1u << 31;
-    for (; i; i >>= 1, v ^= v >> 1)
-        if (i & 1) result ^= v;
-    return result;
-}
-
 void IndependentSampler::startPixelSample(PixelCoord pixel, int index, int dimension) {
     rng_.setSequence(hashValues(uint64_t(pixel.x), uint64_t(pixel.y), seed_, uint64_t(index)));
     for (int i = 0; i < dimension; ++i) rng_.nextUInt();
@@ -95,30 +61,43 @@ Point2 StratifiedSampler::get2D() {
             std::min((float(y) + dy) / float(ySamples_), kOneMinusEpsilon)};
 }
 
+PaddedSobolSampler::PaddedSobolSampler(int spp, uint64_t seed) : Sampler(spp, seed) {
+    if (spp > 1) {
+        int bits = 32 - __builtin_clz(uint32_t(spp - 1));
+        permMask_ = bits >= 32 ? 0xffffffffu : (1u << bits) - 1;
+        permShift_ = std::max(1, bits / 2);
+    }
+}
+
 void PaddedSobolSampler::startPixelSample(PixelCoord pixel, int index, int dimension) {
-    if (pixel.x != pixel_.x || pixel.y != pixel_.y || pixelHash_ == 0)
+    if (pixel.x != pixel_.x || pixel.y != pixel_.y || pixelHash_ == 0) {
         pixelHash_ = hashValues(uint64_t(pixel.x), uint64_t(pixel.y), seed_) | 1;
+        if (++stamp_ == 0) {  // wrapped: forget every entry
+            for (DimKeys& k : cache_) k.stamp = 0;
+            stamp_ = 1;
+        }
+    }
     pixel_ = pixel;
     index_ = index;
     dimension_ = dimension;
+    indexLow_ = uint32_t(index % spp_);
+    indexBase_ = uint32_t(index - index % spp_);
 }
 
-float PaddedSobolSampler::get1D() {
-    uint64_t h = hashFor(dimension_++);
-    // A random permutation of the sample indices per dimension pair (padding). It must mix high index bits into
-    // low ones: a Laine-Karras style hash would keep the lowest bit's parity, correlating every dimension's
-    // first stratum (observed as non-converging images).
-    uint32_t idx = uint32_t(permuteIndex(index_ % spp_, spp_, h)) + uint32_t(index_ / spp_ * spp_);
-    return toUnitFloat(owenScramble(sobolDim0(idx), uint32_t(h >> 32)));
-}
-
-Point2 PaddedSobolSampler::get2D() {
-    uint64_t h = hashFor(dimension_);
-    dimension_ += 2;
-    uint32_t idx = uint32_t(permuteIndex(index_ % spp_, spp_, h)) + uint32_t(index_ / spp_ * spp_);
-    uint64_t h2 = mixBits(h);
-    return {toUnitFloat(owenScramble(sobolDim0(idx), uint32_t(h >> 32))),
-            toUnitFloat(owenScramble(sobolDim1(idx), uint32_t(h2)))};
+// The same keys as permuteIndex derives for the key hash(pixel, dim): one mixBits gives the dimension's hash h
+// (its high half seeds the first dimension's scramble), a second the permutation's round keys (its low half
+// seeds the second dimension's scramble).
+void PaddedSobolSampler::computeKeys(int dim, DimKeys* k) const {
+    const uint64_t h = mixBits(pixelHash_ ^ (uint64_t(dim) * 0x9E3779B97F4A7C15ULL));
+    const uint64_t h2 = mixBits(h);
+    k->owen0 = uint32_t(h >> 32);
+    k->owen1 = uint32_t(h2);
+    for (int round = 0; round < 4; ++round) {
+        uint64_t r = (h2 << (16 * round)) | (h2 >> ((64 - 16 * round) & 63));
+        r ^= 0x9E3779B97F4A7C15ULL * uint64_t(round + 1);
+        k->xorKey[round] = uint32_t(r);
+        k->mulKey[round] = uint32_t(r >> 32) | 1u;
+    }
 }
 
 std::unique_ptr<Sampler> createSampler(const std::string& name, const ParameterDictionary& params, int sppOverride,

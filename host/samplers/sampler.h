@@ -2,6 +2,7 @@
 // the image does not depend on thread count or tile order.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -26,6 +27,10 @@ class Sampler {
     virtual Point2 get2D() = 0;
     // The film-plane offset for this sample (the first two dimensions of the sequence).
     virtual Point2 getPixel2D() { return get2D(); }
+    // Consumes n dimensions whose values are not needed; later values are those get1D() n times would leave.
+    virtual void skip(int n) {
+        for (int i = 0; i < n; ++i) get1D();
+    }
     // A copy for another thread (state not shared).
     virtual std::unique_ptr<Sampler> clone() const = 0;
     virtual std::string name() const = 0;
@@ -69,23 +74,142 @@ class StratifiedSampler : public Sampler {
     RNG rng_;
 };
 
+namespace padded_sobol {
+
+// Bit reversal of a 32-bit value.
+inline uint32_t reverseBits32(uint32_t v) {
+    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    v = ((v >> 4) & 0x0F0F0F0Fu) | ((v & 0x0F0F0F0Fu) << 4);
+    v = ((v >> 8) & 0x00FF00FFu) | ((v & 0x00FF00FFu) << 8);
+    return (v >> 16) | (v << 16);
+}
+
+// Nested uniform (Owen) scramble of a 32-bit fixed-point value v, Burley 2020 ("Practical Hash-based Owen
+// Scrambling", JCGT 9(4)): reverse(laineKarrasPermutation(reverse(v), seed)), a Laine-Karras style hash on the
+// bit-reversed value. Each step only lets lower bits affect higher ones, so the hash is a bijection of every
+// [0, 2^k).
+inline uint32_t laineKarrasPermutation(uint32_t v, uint32_t seed) {
+    v += seed;
+    v ^= v * 0x6c50b47cu;
+    v ^= v * 0xb82f1e52u;
+    v ^= v * 0xc7afe638u;
+    v ^= v * 0x8d22f6e6u;
+    return v;
+}
+
+inline float toUnitFloat(uint32_t v) { return std::min(float(v) * 0x1p-32f, 0x1.fffffep-1f); }
+
+// The second Sobol dimension: its generator matrix is Pascal's triangle mod 2 (direction numbers
+// v_j = v_{j-1} ^ (v_{j-1} >> 1)); the first is van der Corput, reverseBits32.
+constexpr uint32_t sobolDim1(uint32_t i) {
+    uint32_t result = 0, v = 1u << 31;
+    for (; i; i >>= 1, v ^= v >> 1)
+        if (i & 1) result ^= v;
+    return result;
+}
+
+// The Owen scramble works on bit-reversed values, so the sampler needs reverse(sobolDim1(i)). Both maps are
+// linear over GF(2) in the bits of i, so it is the xor of one table entry per byte of i.
+struct ReversedDim1Table {
+    uint32_t byByte[4][256] = {};
+    constexpr ReversedDim1Table() {
+        for (int k = 0; k < 4; ++k)
+            for (uint32_t b = 0; b < 256; ++b) {
+                uint32_t v = sobolDim1(b << (8 * k)), r = 0;
+                for (int bit = 0; bit < 32; ++bit) r |= ((v >> bit) & 1u) << (31 - bit);
+                byByte[k][b] = r;
+            }
+    }
+};
+inline constexpr ReversedDim1Table kReversedDim1{};
+
+inline uint32_t reversedSobolDim1(uint32_t i) {
+    const auto& t = kReversedDim1.byByte;
+    uint32_t r = t[0][i & 0xffu];
+    if (i >> 8) r ^= t[1][(i >> 8) & 0xffu] ^ t[2][(i >> 16) & 0xffu] ^ t[3][i >> 24];
+    return r;
+}
+
+}  // namespace padded_sobol
+
 // Padded (0,2)-sequence sampler: every pair of dimensions takes the first two Sobol dimensions, with the
 // sample index shuffled and the points Owen-scrambled per pixel and dimension pair (hash-based Owen
 // scrambling, Burley 2020). Well stratified for power-of-two sample counts in every 2D projection.
-class PaddedSobolSampler : public Sampler {
+// get1D and get2D are defined here so that callers holding the final type (the path tracer) inline them.
+class PaddedSobolSampler final : public Sampler {
   public:
-    PaddedSobolSampler(int spp, uint64_t seed) : Sampler(spp, seed) {}
+    PaddedSobolSampler(int spp, uint64_t seed);
     void startPixelSample(PixelCoord pixel, int index, int dimension) override;
-    float get1D() override;
-    Point2 get2D() override;
+    // The Owen scramble of sobolDim0(i) = reverse(i) is reverse(laineKarrasPermutation(i)).
+    float get1D() override {
+        using namespace padded_sobol;
+        const DimKeys& k = keys(dimension_++);
+        return toUnitFloat(reverseBits32(laineKarrasPermutation(permutedIndex(k), k.owen0)));
+    }
+    Point2 get2D() override {
+        using namespace padded_sobol;
+        const DimKeys& k = keys(dimension_);
+        dimension_ += 2;
+        const uint32_t idx = permutedIndex(k);
+        return {toUnitFloat(reverseBits32(laineKarrasPermutation(idx, k.owen0))),
+                toUnitFloat(reverseBits32(laineKarrasPermutation(reversedSobolDim1(idx), k.owen1)))};
+    }
+    void skip(int n) override { dimension_ += n; }
     std::unique_ptr<Sampler> clone() const override { return std::make_unique<PaddedSobolSampler>(*this); }
     std::string name() const override { return "paddedsobol"; }
 
   private:
-    uint64_t hashFor(int dim) const { return mixBits(pixelHash_ ^ (uint64_t(dim) * 0x9E3779B97F4A7C15ULL)); }
+    // What a (pixel, dimension) pair draws from the pixel hash: the Owen-scrambling seeds of its two dimensions
+    // and the round keys of its sample-index permutation. The same for all samples of a pixel, so they are
+    // cached for the first kCachedDims dimensions while the pixel lasts (the render loop takes a pixel's
+    // samples one after another).
+    struct DimKeys {
+        uint32_t stamp = 0;  // valid when equal to stamp_
+        uint32_t owen0 = 0, owen1 = 0;
+        uint32_t xorKey[4] = {}, mulKey[4] = {};
+    };
+    static constexpr int kCachedDims = 96;
+    void computeKeys(int dim, DimKeys* k) const;
+    const DimKeys& keys(int dim) {
+        if (dim >= 0 && dim < kCachedDims) {
+            DimKeys& k = cache_[dim];
+            if (k.stamp != stamp_) {
+                computeKeys(dim, &k);
+                k.stamp = stamp_;
+            }
+            return k;
+        }
+        computeKeys(dim, &uncached_);
+        return uncached_;
+    }
+    // permuteIndex(index % spp, spp, h) + index - index % spp of the original formulation, with the round keys
+    // precomputed: a random permutation of the sample indices per dimension pair (padding). It must mix high
+    // index bits into low ones: a Laine-Karras style hash would keep the lowest bit's parity, correlating every
+    // dimension's first stratum (observed as non-converging images).
+    uint32_t permutedIndex(const DimKeys& k) const {
+        if (spp_ <= 1) return indexBase_;
+        uint32_t v = indexLow_;
+        do {
+            for (int round = 0; round < 4; ++round) {
+                v = (v ^ k.xorKey[round]) & permMask_;
+                v = (v * k.mulKey[round]) & permMask_;
+                v ^= v >> permShift_;
+            }
+        } while (v >= uint32_t(spp_));
+        return v + indexBase_;
+    }
+
     PixelCoord pixel_;
-    uint64_t pixelHash_ = 0;  // hash of (pixel, seed), computed once per pixel sample
+    uint64_t pixelHash_ = 0;  // hash of (pixel, seed), computed once per pixel
     int index_ = 0, dimension_ = 0;
+    uint32_t indexLow_ = 0, indexBase_ = 0;  // index_ % spp_ and index_ - index_ % spp_
+    // The permutation of [0, spp): mask and xorshift of its rounds.
+    uint32_t permMask_ = 0;
+    int permShift_ = 1;
+    uint32_t stamp_ = 1;  // changes with the pixel
+    DimKeys cache_[kCachedDims];
+    DimKeys uncached_;
 };
 
 // Sampler "name": independent, stratified, sobol / zsobol / paddedsobol / halton / pmj02bn (the

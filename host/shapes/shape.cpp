@@ -12,27 +12,23 @@ float Shape::pdfArea(size_t prim, const Point3& /*p*/) const {
 
 std::optional<ShapeSample> Shape::sampleFrom(size_t prim, const Point3& ref, Point2 u) const {
     ShapeSample ss = sampleArea(prim, u);
-    Vec3 wi = ss.p - ref;
-    float d2 = lengthSquared(wi);
-    if (!(d2 > 0)) return std::nullopt;
-    wi /= std::sqrt(d2);
-    // dA = d^2 / |cos| dOmega, with the cosine at the sampled point.
-    float cosTheta = absDot(ss.n, wi);
-    if (!(cosTheta > 0)) return std::nullopt;
-    ss.pdf *= d2 / cosTheta;
-    if (!std::isfinite(ss.pdf)) return std::nullopt;
+    if (!toSolidAngle(ref, &ss)) return std::nullopt;
     return ss;
 }
 
-float Shape::pdfFrom(size_t prim, const Point3& ref, const Point3& pHit, const Normal3& nHit) const {
+float Shape::solidAnglePdf(float pdfArea, const Point3& ref, const Point3& pHit, const Normal3& nHit) {
     Vec3 wi = pHit - ref;
     float d2 = lengthSquared(wi);
     if (!(d2 > 0)) return 0.f;
     wi /= std::sqrt(d2);
     float cosTheta = absDot(nHit, wi);
     if (!(cosTheta > 0)) return 0.f;
-    float pdf = pdfArea(prim, pHit) * d2 / cosTheta;
+    float pdf = pdfArea * d2 / cosTheta;
     return std::isfinite(pdf) ? pdf : 0.f;
+}
+
+float Shape::pdfFrom(size_t prim, const Point3& ref, const Point3& pHit, const Normal3& nHit) const {
+    return solidAnglePdf(pdfArea(prim, pHit), ref, pHit, nHit);
 }
 
 }  // namespace lc

@@ -3,6 +3,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +20,7 @@ struct ShapeSample {
     Normal3 n;     // oriented surface normal at p (the side that emits for one-sided area lights)
     Point2 uv;
     float pdf = 0; // area measure for sampleArea, solid angle for sampleFrom
+    Vec3 wi;       // sampleFrom: unit direction from the reference point to p, or zero if not computed
 };
 
 // A shape is a set of primitives (triangles, patches, or one quadric) sharing material, emission and media.
@@ -46,6 +48,26 @@ class Shape {
     virtual void computeInteraction(unsigned primID, float u, float v, const Ray& ray, float tHit,
                                     SurfaceInteraction* si) const = 0;
     virtual std::string toString() const = 0;
+
+  protected:
+    // The default sampleFrom's conversion of an area sample seen from ref to solid angle (sets wi, scales pdf by
+    // d^2 / |cos| at the sampled point); false if degenerate. Shared with the shapes that avoid the virtual
+    // calls of the default.
+    static bool toSolidAngle(const Point3& ref, ShapeSample* ss) {
+        Vec3 wi = ss->p - ref;
+        float d2 = lengthSquared(wi);
+        if (!(d2 > 0)) return false;
+        wi /= std::sqrt(d2);
+        // dA = d^2 / |cos| dOmega, with the cosine at the sampled point (pbrt-v4 section 6.1.4).
+        float cosTheta = absDot(ss->n, wi);
+        if (!(cosTheta > 0)) return false;
+        ss->pdf *= d2 / cosTheta;
+        if (!std::isfinite(ss->pdf)) return false;
+        ss->wi = wi;
+        return true;
+    }
+    // The default pdfFrom, given the area density at pHit.
+    static float solidAnglePdf(float pdfArea, const Point3& ref, const Point3& pHit, const Normal3& nHit);
 };
 
 struct ShapeCreateContext {

@@ -160,6 +160,10 @@ std::optional<ShapeSample> Sphere::sampleFrom(size_t prim, const Point3& ref, Po
     ss.uv = si.uv;
     ss.pdf = 1 / (2 * kPi * oneMinusCosMax);
     if (!std::isfinite(ss.pdf)) return std::nullopt;
+    Vec3 d = ss.p - ref;
+    float d2 = lengthSquared(d);
+    if (!(d2 > 0)) return std::nullopt;
+    ss.wi = d / std::sqrt(d2);
     return ss;
 }
 

@@ -75,6 +75,22 @@ std::shared_ptr<TriangleMesh> TriangleMesh::create(MeshData data, const Transfor
         mesh->bounds_.expand(p2);
     }
     size_t total = data.indices.size() / 3;
+    mesh->tri_.resize(mesh->indices_.size() / 3);
+    for (size_t t = 0; t < mesh->tri_.size(); ++t) {
+        const Point3& p0 = mesh->p_[mesh->indices_[3 * t]];
+        const Point3& p1 = mesh->p_[mesh->indices_[3 * t + 1]];
+        const Point3& p2 = mesh->p_[mesh->indices_[3 * t + 2]];
+        mesh->tri_[t].ng = normalize(cross(p0 - p2, p1 - p2));
+        mesh->tri_[t].area = 0.5f * length(cross(p1 - p0, p2 - p0));
+        mesh->tri_[t].invArea = 1 / mesh->tri_[t].area;
+        unsigned v[3];
+        mesh->triangle(t, v);
+        Vec3 dpdu, dpdv;
+        Point2 uv0, uv1, uv2;
+        mesh->vertexUVs(v, uv0, uv1, uv2);
+        mesh->tri_[t].uvDerivativesOk = mesh->uvDerivatives(v, uv0, uv1, uv2, &dpdu, &dpdv) &&
+                                        lengthSquared(cross(dpdu, dpdv)) > 0 && isFinite(dpdu) && isFinite(dpdv);
+    }
     if (mesh->indices_.empty()) {
         warn(locs.directive, what + ": all " + std::to_string(total) +
                                  " triangles are degenerate (zero area); the shape is ignored");
@@ -86,15 +102,11 @@ std::shared_ptr<TriangleMesh> TriangleMesh::create(MeshData data, const Transfor
     return mesh;
 }
 
-float TriangleMesh::area(size_t prim) const {
-    unsigned v[3];
-    triangle(prim, v);
-    return 0.5f * length(cross(p_[v[1]] - p_[v[0]], p_[v[2]] - p_[v[0]]));
-}
+float TriangleMesh::area(size_t prim) const { return tri_[prim].area; }
 
-Normal3 TriangleMesh::orientedNormal(const unsigned v[3], float b0, float b1, float b2, Normal3* ns) const {
-    const Point3 &p0 = p_[v[0]], &p1 = p_[v[1]], &p2 = p_[v[2]];
-    Normal3 ng = normalize(cross(p0 - p2, p1 - p2));
+inline Normal3 TriangleMesh::orientedNormal(size_t prim, const unsigned v[3], float b0, float b1, float b2,
+                                            Normal3* ns) const {
+    Normal3 ng = tri_[prim].ng;
     if (!n_.empty()) {
         Normal3 n = normalize(b0 * n_[v[0]] + b1 * n_[v[1]] + b2 * n_[v[2]]);
         if (lengthSquared(n) > 0) {
@@ -110,31 +122,54 @@ Normal3 TriangleMesh::orientedNormal(const unsigned v[3], float b0, float b1, fl
     return ng;
 }
 
-void TriangleMesh::vertexUVs(const unsigned v[3], Point2 uv[3]) const {
+inline void TriangleMesh::vertexUVs(const unsigned v[3], Point2& uv0, Point2& uv1, Point2& uv2) const {
     if (uv_.empty()) {
-        uv[0] = {0, 0};
-        uv[1] = {1, 0};
-        uv[2] = {1, 1};
+        uv0 = {0, 0};
+        uv1 = {1, 0};
+        uv2 = {1, 1};
     } else {
-        for (int k = 0; k < 3; ++k) uv[k] = uv_[v[k]];
+        uv0 = uv_[v[0]];
+        uv1 = uv_[v[1]];
+        uv2 = uv_[v[2]];
     }
 }
 
-ShapeSample TriangleMesh::sampleArea(size_t prim, Point2 u) const {
+inline void TriangleMesh::sampleAreaInto(size_t prim, Point2 u, ShapeSample* ss) const {
     unsigned v[3];
     triangle(prim, v);
     float b0, b1;
     sampleUniformTriangle(u, &b0, &b1);
     float b2 = 1 - b0 - b1;
-    ShapeSample ss;
-    ss.p = b0 * p_[v[0]] + b1 * p_[v[1]] + b2 * p_[v[2]];
+    ss->p = b0 * p_[v[0]] + b1 * p_[v[1]] + b2 * p_[v[2]];
     Normal3 ns;
-    ss.n = orientedNormal(v, b0, b1, b2, &ns);
-    Point2 uv[3];
-    vertexUVs(v, uv);
-    ss.uv = b0 * uv[0] + b1 * uv[1] + b2 * uv[2];
-    ss.pdf = 1 / area(prim);
+    ss->n = orientedNormal(prim, v, b0, b1, b2, &ns);
+    Point2 uv0, uv1, uv2;
+    vertexUVs(v, uv0, uv1, uv2);
+    ss->uv = b0 * uv0 + b1 * uv1 + b2 * uv2;
+    ss->pdf = tri_[prim].invArea;
+}
+
+ShapeSample TriangleMesh::sampleArea(size_t prim, Point2 u) const {
+    ShapeSample ss;
+    sampleAreaInto(prim, u, &ss);
     return ss;
+}
+
+// Built in the returned object (see DiffuseAreaLight::sampleLi on store forwarding).
+std::optional<ShapeSample> TriangleMesh::sampleFrom(size_t prim, const Point3& ref, Point2 u) const {
+    std::optional<ShapeSample> ss(std::in_place);
+    sampleAreaInto(prim, u, &*ss);
+    if (!toSolidAngle(ref, &*ss)) ss.reset();
+    return ss;
+}
+
+float TriangleMesh::pdfArea(size_t prim, const Point3& /*p*/) const {
+    const TriangleConstants& t = tri_[prim];
+    return t.area > 0 ? t.invArea : 0.f;
+}
+
+float TriangleMesh::pdfFrom(size_t prim, const Point3& ref, const Point3& pHit, const Normal3& nHit) const {
+    return solidAnglePdf(TriangleMesh::pdfArea(prim, pHit), ref, pHit, nHit);
 }
 
 unsigned TriangleMesh::attach(RTCDevice device, RTCScene scene) const {
@@ -159,24 +194,28 @@ void TriangleMesh::computeInteraction(unsigned primID, float u, float v, const R
     float b0 = std::max(0.f, 1 - b1 - b2);
     const Point3 &p0 = p_[vi[0]], &p1 = p_[vi[1]], &p2 = p_[vi[2]];
     si->p = b0 * p0 + b1 * p1 + b2 * p2;
-    si->ng = orientedNormal(vi, b0, b1, b2, &si->ns);
+    si->ng = orientedNormal(primID, vi, b0, b1, b2, &si->ns);
 
-    Point2 uv[3];
-    vertexUVs(vi, uv);
-    si->uv = b0 * uv[0] + b1 * uv[1] + b2 * uv[2];
-    // Partial derivatives from the uv parameterization (pbrt-v4 section 6.5.3).
-    Point2 duv02 = uv[0] - uv[2], duv12 = uv[1] - uv[2];
+    Point2 uv0, uv1, uv2;
+    vertexUVs(vi, uv0, uv1, uv2);
+    si->uv = b0 * uv0 + b1 * uv1 + b2 * uv2;
+    if (tri_[primID].uvDerivativesOk)
+        uvDerivatives(vi, uv0, uv1, uv2, &si->dpdu, &si->dpdv);
+    else
+        coordinateSystem(si->ng, &si->dpdu, &si->dpdv);
+}
+
+inline bool TriangleMesh::uvDerivatives(const unsigned v[3], Point2 uv0, Point2 uv1, Point2 uv2, Vec3* dpdu,
+                                        Vec3* dpdv) const {
+    Point2 duv02 = uv0 - uv2, duv12 = uv1 - uv2;
+    const Point3 &p0 = p_[v[0]], &p1 = p_[v[1]], &p2 = p_[v[2]];
     Vec3 dp02 = p0 - p2, dp12 = p1 - p2;
     float det = duv02.x * duv12.y - duv02.y * duv12.x;
-    bool degenerate = std::abs(det) < 1e-9f;
-    if (!degenerate) {
-        float inv = 1 / det;
-        si->dpdu = (duv12.y * dp02 - duv02.y * dp12) * inv;
-        si->dpdv = (duv02.x * dp12 - duv12.x * dp02) * inv;
-        degenerate = !(lengthSquared(cross(si->dpdu, si->dpdv)) > 0) || !isFinite(si->dpdu) ||
-                     !isFinite(si->dpdv);
-    }
-    if (degenerate) coordinateSystem(si->ng, &si->dpdu, &si->dpdv);
+    if (std::abs(det) < 1e-9f) return false;
+    float inv = 1 / det;
+    *dpdu = (duv12.y * dp02 - duv02.y * dp12) * inv;
+    *dpdv = (duv02.x * dp12 - duv12.x * dp02) * inv;
+    return true;
 }
 
 std::string TriangleMesh::toString() const {

@@ -37,6 +37,10 @@ class TriangleMesh final : public Shape {
     Bounds3 bounds() const override { return bounds_; }
     float area(size_t prim) const override;
     ShapeSample sampleArea(size_t prim, Point2 u) const override;
+    // The defaults of Shape, without their virtual calls (light sampling calls these at every path vertex).
+    std::optional<ShapeSample> sampleFrom(size_t prim, const Point3& ref, Point2 u) const override;
+    float pdfFrom(size_t prim, const Point3& ref, const Point3& pHit, const Normal3& nHit) const override;
+    float pdfArea(size_t prim, const Point3& p) const override;
     unsigned attach(RTCDevice device, RTCScene scene) const override;
     void computeInteraction(unsigned primID, float u, float v, const Ray& ray, float tHit,
                             SurfaceInteraction* si) const override;
@@ -53,14 +57,28 @@ class TriangleMesh final : public Shape {
 
   private:
     TriangleMesh() = default;
-    // Geometric normal of a triangle oriented by pbrt-v4's rule: toward the interpolated shading normal when
-    // the mesh has N, else flipped when ReverseOrientation XOR the transform swaps handedness.
-    Normal3 orientedNormal(const unsigned v[3], float b0, float b1, float b2, Normal3* ns) const;
-    void vertexUVs(const unsigned v[3], Point2 uv[3]) const;
+    // Geometric normal of triangle `prim` (vertices v) oriented by pbrt-v4's rule: toward the interpolated
+    // shading normal when the mesh has N, else flipped when ReverseOrientation XOR the transform swaps handedness.
+    Normal3 orientedNormal(size_t prim, const unsigned v[3], float b0, float b1, float b2, Normal3* ns) const;
+    void vertexUVs(const unsigned v[3], Point2& uv0, Point2& uv1, Point2& uv2) const;
+    // sampleArea, written into *ss.
+    void sampleAreaInto(size_t prim, Point2 u, ShapeSample* ss) const;
+    // dp/du and dp/dv of triangle v with vertex uvs uv0..uv2 (pbrt-v4 section 6.5.3); false (and *dpdu,
+    // *dpdv unset) when the uv triangle has about zero area. Hits use them when uvDerivativesOk.
+    bool uvDerivatives(const unsigned v[3], Point2 uv0, Point2 uv1, Point2 uv2, Vec3* dpdu, Vec3* dpdv) const;
 
     std::vector<Point3> p_;  // nVertices_ + 1 entries: Embree reads vertices with 16-byte loads
     size_t nVertices_ = 0;
     std::vector<uint32_t> indices_;
+    // Per triangle, computed once at creation (every hit and light sample needs them): the unit normal of the
+    // winding, normalize(cross(p0 - p2, p1 - p2)), the area and its inverse, and whether uvDerivatives
+    // succeeds with derivatives that are finite and not parallel (else hits take a frame around ng).
+    struct TriangleConstants {
+        Normal3 ng;
+        float area, invArea;  // invArea = 1 / area, the area-sampling density
+        bool uvDerivativesOk;
+    };
+    std::vector<TriangleConstants> tri_;
     std::vector<Normal3> n_;
     std::vector<Point2> uv_;
     bool flipNormals_ = false;

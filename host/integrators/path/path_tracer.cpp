@@ -1,9 +1,11 @@
 #include "host/integrators/path/path_tracer.h"
 
 #include <cstring>
+#include <typeinfo>
 
 #include "host/integrators/path/path.h"
 #include "host/integrators/volpath/volpath.h"
+#include "host/samplers/sampler.h"
 
 namespace lc {
 
@@ -57,10 +59,11 @@ float PathTracer::lightPdf(const LightSampleContext& ctx, const Light* light, co
     return pickPmf(light) * light->pdfLi(ctx, wi, hit);
 }
 
-RGB PathTracer::transmittance(Ray ray, const Point3& pTo, RNG& rng) const {
+RGB PathTracer::transmittance(const Ray& shadowRay, const Point3& pTo, RNG& rng) const {
     // Shadow rays end just short of the light (relative epsilon) so they do not hit the emitter itself.
     const float tEnd = 1 - 1e-4f;
-    if (!withMedia_) return scene_.geometry.occluded(ray, tEnd) ? RGB(0.f) : RGB(1.f);
+    if (!withMedia_) return scene_.geometry.occluded(shadowRay, tEnd) ? RGB(0.f) : RGB(1.f);
+    Ray ray = shadowRay;
     RGB tr(1.f);
     for (int crossings = 0; crossings < 256; ++crossings) {
         SurfaceInteraction si;
@@ -73,8 +76,8 @@ RGB PathTracer::transmittance(Ray ray, const Point3& pTo, RNG& rng) const {
     return RGB(0.f);
 }
 
-template <typename SpawnTo, typename ScatterEval>
-RGB PathTracer::sampleDirect(const LightSampleContext& ctx, const SpawnTo& spawnTo, Sampler& sampler, RNG& rng,
+template <typename SamplerT, typename SpawnTo, typename ScatterEval>
+RGB PathTracer::sampleDirect(const LightSampleContext& ctx, const SpawnTo& spawnTo, SamplerT& sampler, RNG& rng,
                              const ScatterEval& eval) const {
     float uLight = sampler.get1D();
     Point2 uDir = sampler.get2D();
@@ -103,6 +106,13 @@ RGB PathTracer::sampleDirect(const LightSampleContext& ctx, const SpawnTo& spawn
 }
 
 RGB PathTracer::li(const Ray& cameraRay, Sampler& sampler, ThreadState& ts, int, int) const {
+    if (typeid(sampler) == typeid(PaddedSobolSampler))
+        return liWith(cameraRay, static_cast<PaddedSobolSampler&>(sampler), ts);
+    return liWith(cameraRay, sampler, ts);
+}
+
+template <typename SamplerT>
+RGB PathTracer::liWith(const Ray& cameraRay, SamplerT& sampler, ThreadState& ts) const {
     Counters& counters = counters_[size_t(ts.threadIndex)];
     counters.cameraRays++;
     RGB L(0.f), beta(1.f);
@@ -112,10 +122,16 @@ RGB PathTracer::li(const Ray& cameraRay, Sampler& sampler, ThreadState& ts, int,
     LightSampleContext prevCtx;
     int depth = 0;
     // Medium sampling draws from a generator seeded by this camera sample (keeps the image deterministic).
-    uint32_t seedBits;
-    float seedValue = sampler.get1D();
-    std::memcpy(&seedBits, &seedValue, sizeof(seedBits));
-    RNG rng(hashValues(seedBits, uint64_t(sampler.get1D() * 4294967296.0)));
+    // Without media it is never used, but its two dimensions are consumed all the same.
+    RNG rng;
+    if (withMedia_) {
+        uint32_t seedBits;
+        float seedValue = sampler.get1D();
+        std::memcpy(&seedBits, &seedValue, sizeof(seedBits));
+        rng = RNG(hashValues(seedBits, uint64_t(sampler.get1D() * 4294967296.0)));
+    } else {
+        sampler.skip(2);
+    }
 
     auto addEmitted = [&](const RGB& Le, const Light* light, const SurfaceInteraction* hit) {
         if (Le.isBlack()) return;
@@ -127,8 +143,8 @@ RGB PathTracer::li(const Ray& cameraRay, Sampler& sampler, ThreadState& ts, int,
         }
     };
 
+    SurfaceInteraction& si = hits_[size_t(ts.threadIndex)].si;  // filled by intersect() on a hit
     for (int interfaceCrossings = 0; interfaceCrossings < 1024;) {
-        SurfaceInteraction si;
         bool hit = scene_.geometry.intersect(ray, kInfinity, &si);
 
         if (withMedia_ && ray.medium) {
@@ -181,8 +197,7 @@ RGB PathTracer::li(const Ray& cameraRay, Sampler& sampler, ThreadState& ts, int,
             LightSampleContext ctx{si.p, si.ng, si.time};
             auto spawnTo = [&](const Point3& pTo) { return si.spawnRayTo(pTo); };
             L += beta * sampleDirect(ctx, spawnTo, sampler, rng, [&](const Vec3& wi, float* pdf) {
-                *pdf = bsdf.pdf(si.wo, wi);
-                return bsdf.f(si.wo, wi) * absDot(wi, si.ns);
+                return bsdf.fAndPdf(si.wo, wi, pdf) * absDot(wi, si.ns);
             });
         }
 
@@ -194,8 +209,15 @@ RGB PathTracer::li(const Ray& cameraRay, Sampler& sampler, ThreadState& ts, int,
         prevPdf = bs->pdfIsProportional ? bsdf.pdf(si.wo, bs->wi) : bs->pdf;
         specularBounce = bs->isSpecular();
         if (bs->isTransmission()) etaScale *= sqr(bs->eta);
-        prevCtx = LightSampleContext{si.p, si.ng, si.time};
-        ray = si.spawnRay(bs->wi);
+        prevCtx.p = si.p;
+        prevCtx.n = si.ng;
+        prevCtx.time = si.time;
+        // si.spawnRay(bs->wi), written field by field into ray (a returned temporary's copy stalls on
+        // store forwarding).
+        ray.o = offsetRayOrigin(si.p, si.ng, bs->wi);
+        ray.d = bs->wi;
+        ray.time = si.time;
+        ray.medium = si.mediumToward(bs->wi);
 
         if (beta.isBlack() || !beta.isFinite()) break;
         // Russian roulette (pbrt-v4 13.4.3), on throughput with the radiance scaling of refraction removed.

@@ -29,17 +29,24 @@ class PathTracer : public PixelIntegrator {
     std::string name() const override { return withMedia_ ? "volpath" : "path"; }
     std::string toString() const override;
     RGB li(const Ray& ray, Sampler& sampler, ThreadState& ts, int x, int y) const override;
-    void preprocess(RenderContext& ctx) override { counters_.assign(size_t(ctx.nThreads), Counters()); }
+    void preprocess(RenderContext& ctx) override {
+        counters_.assign(size_t(ctx.nThreads), Counters());
+        hits_.assign(size_t(ctx.nThreads), HitRecord());
+    }
     void reportStats(Stats& stats) const override;
 
   private:
     // One light sample from ctx: MIS-weighted direct light. spawnTo(p) makes the shadow ray toward p;
     // eval(wi, &pdf) gives the BSDF times cosine (or the phase function) and its sampling density.
-    template <typename SpawnTo, typename ScatterEval>
-    RGB sampleDirect(const LightSampleContext& ctx, const SpawnTo& spawnTo, Sampler& sampler, RNG& rng,
+    template <typename SamplerT, typename SpawnTo, typename ScatterEval>
+    RGB sampleDirect(const LightSampleContext& ctx, const SpawnTo& spawnTo, SamplerT& sampler, RNG& rng,
                      const ScatterEval& eval) const;
+    // li for a sampler of static type SamplerT: li calls it with the concrete PaddedSobolSampler when that is
+    // the sampler (its get1D/get2D then inline), else with Sampler.
+    template <typename SamplerT>
+    RGB liWith(const Ray& ray, SamplerT& sampler, ThreadState& ts) const;
     // Visibility (0 or 1) or, with media, the transmittance between a spawned ray's origin and pTo.
-    RGB transmittance(Ray ray, const Point3& pTo, RNG& rng) const;
+    RGB transmittance(const Ray& shadowRay, const Point3& pTo, RNG& rng) const;
     float lightPdf(const LightSampleContext& ctx, const Light* light, const Vec3& wi,
                    const SurfaceInteraction* hit) const;
     float pickPmf(const Light* light) const;
@@ -52,6 +59,12 @@ class PathTracer : public PixelIntegrator {
     PathSettings settings_;
     bool withMedia_;
     mutable std::vector<Counters> counters_;
+    // Per-thread hit record that li reuses (intersect() fills every field on a hit): a fresh local would be
+    // zeroed for every camera sample. Cache-line aligned so that threads do not share lines.
+    struct alignas(64) HitRecord {
+        SurfaceInteraction si;
+    };
+    mutable std::vector<HitRecord> hits_;
 };
 
 }  // namespace lc
