@@ -44,17 +44,17 @@ SCENES = {
 
 MODES = {
     "full": {
-        "res": 512, "vpls": 100000, "crop": 96, "maxerrors": [0.005, 0.01, 0.02, 0.05],
+        "res": 512, "vpls": 100000, "crop": 96, "maxerrors": [0.005, 0.0075, 0.01, 0.02, 0.05],
         "bias_res": 128, "path_spp_each": 512, "path_maxdepth": 5,
         "scaling_res": 256, "scaling_counts": [1000, 10000, 100000, 1000000], "scaling_vpl_counts": [1000, 10000],
-        "bottomup_build_counts": [1000000], "timing_repeats": 2, "treeseeds": [1, 2, 3, 4], "adaptiveshadow": [0.1, 0.3],
+        "bottomup_build_counts": [1000000], "timing_repeats": 2, "treeseeds": [0, 1, 2, 3, 4], "adaptiveshadow": [0.1, 0.3],
         "decomp_res": 64, "decomp_vpls": 20000, "decomp_path_spp_each": 128, "decomp_depths": [1, 2, 3],
     },
     "quick": {
         "res": 128, "vpls": 10000, "crop": 32, "maxerrors": [0.005, 0.01, 0.02, 0.05],
         "bias_res": 64, "path_spp_each": 64, "path_maxdepth": 5,
         "scaling_res": 64, "scaling_counts": [1000, 10000, 100000], "scaling_vpl_counts": [1000],
-        "bottomup_build_counts": [], "timing_repeats": 1, "treeseeds": [1], "adaptiveshadow": [0.3],
+        "bottomup_build_counts": [], "timing_repeats": 1, "treeseeds": [0], "adaptiveshadow": [0.3],
         "decomp_res": 32, "decomp_vpls": 5000, "decomp_path_spp_each": 64, "decomp_depths": [1, 2],
     },
 }
@@ -133,8 +133,11 @@ def vpl_spec(vpls, maxdepth=5):
     return f"vpl {vpl_params(vpls, maxdepth)}"
 
 
-def lc_spec(vpls, maxerror=DEFAULT_MAXERROR, treebuilder=DEFAULT_BUILDER, treeseed=None, adaptiveshadow=None):
+def lc_spec(vpls, maxerror=DEFAULT_MAXERROR, treebuilder=DEFAULT_BUILDER, treeseed=None, adaptiveshadow=None,
+            representative=None):
     seed = f' "integer treeseed" [{treeseed}]' if treeseed is not None else ""
+    if representative is not None:
+        seed += f' "string representative" "{representative}"'
     if adaptiveshadow is not None:
         seed += f' "float adaptiveshadow" [{adaptiveshadow}]'
     return (f'lightcuts {vpl_params(vpls)} "float maxerror" [{maxerror}] "integer maxcutsize" [{MAXCUTSIZE}] '
@@ -188,11 +191,13 @@ def experiment_crops(tools, runner, cfg, key, scene, figs):
     row = {"maxerror": DEFAULT_MAXERROR, **tools.run_summary(run), "accuracy": st}
     row["speedup_render"] = ref["stats"]["render_seconds"] / run["stats"]["render_seconds"]
     out["builders"][OTHER_BUILDER] = row
-    # The same VPLs and tree with other representatives (treeseed): how much the accuracy depends on their draw.
-    out["treeseeds"] = [{"treeseed": 0, "accuracy": out["builders"][DEFAULT_BUILDER]["accuracy"]}]
+    # The same VPLs and tree with the paper's random representatives (treeseed): how much the accuracy depends
+    # on their draw, against the default central ones.
+    out["treeseeds"] = []
     for ts in cfg["treeseeds"]:
-        run = runner.render(f"{key}_crop_lc_treeseed{ts}", scene["path"],
-                            lc_spec(vpls, DEFAULT_MAXERROR, DEFAULT_BUILDER, ts), res, crop=crop)
+        run = runner.render(f"{key}_crop_lc_random{ts}", scene["path"],
+                            lc_spec(vpls, DEFAULT_MAXERROR, DEFAULT_BUILDER, ts, representative="random"), res,
+                            crop=crop)
         st, _, _ = accuracy_vs_vpl(tools, run, ref_rgb)
         out["treeseeds"].append({"treeseed": ts, "accuracy": st})
     # Ward-style adaptive shadow testing on and off (off is the default row).

@@ -215,8 +215,8 @@ def targets(res):
                     "of the shared cores (see the load averages in the JSON); the CPU-time ratio is the steadier")
         spread = seed_spread(sc)
         if spread:
-            alt += (f"; over {spread[3]} draws of the representatives (treeseed) {pct(spread[0], 1)} to "
-                    f"{pct(spread[2], 1)} within 2 % (mean {pct(spread[1], 1)})")
+            alt += (f"; with the paper's random representatives, over {spread[3]} draws (treeseed) "
+                    f"{pct(spread[0], 1)} to {pct(spread[2], 1)} within 2 % (mean {pct(spread[1], 1)})")
         rows.append((f"lightcuts >= {TARGET_SPEEDUP:g}x faster than vpl with >= 99 % of pixels within 2 % "
                      f"({key}, maxerror {res['default_maxerror']})",
                      f"{d['speedup_render']:.1f}x faster (CPU time: {d['speedup_cpu']:.1f}x), "
@@ -342,19 +342,23 @@ def section_accuracy(res):
 def section_treeseeds(res):
     rows = []
     for key, sc in res["scenes"].items():
-        for r in sc["crop"].get("treeseeds") or []:
+        draws = [("central (default)", default_row(sc, res))]
+        draws += [(f"random, treeseed {r['treeseed']}", r) for r in sc["crop"].get("treeseeds") or []]
+        for label, r in draws:
             a = r["accuracy"]
-            rows.append((key, r["treeseed"], pct(a["share_within_2pct"], 1), pct(a["rel_error_mean"]),
+            rows.append((key, label, pct(a["share_within_2pct"], 1), pct(a["rel_error_mean"]),
                          pct(a["rel_error_p99"]), spct(a["mean_luminance_rel_diff"])))
-    if not rows:
+    if len(rows) <= len(res["scenes"]):
         return ""
     return ("### The same VPLs and tree, other representatives\n\n"
-            "Each inner node's representative is drawn once, in proportion to intensity, when the tree is built "
-            "(`treeseed`, default the `vplseed`). A crop's pixels share the large clusters of their cuts, so their "
-            "errors are correlated: the share of pixels within 2 % depends on the draw much more than on the "
-            "pixels. Same crops, maxerror " + f"{res['default_maxerror']}" + ", default builder:\n\n"
-            + table(["scene", "treeseed", "within 2 %", "mean rel. err", "99th pct", "crop mean luminance diff"],
-                    rows) + "\n")
+            "By default each inner node keeps the child representative nearer the cluster's luminance-weighted "
+            "mean (`representative central`). The paper draws it in proportion to intensity instead "
+            "(`representative random`, seed `treeseed`, default the `vplseed`): unbiased over tree builds, but a "
+            "crop's pixels share the large clusters of their cuts, so their errors are correlated and the share "
+            "of pixels within 2 % depends on the draw much more than on the pixels. Same crops, maxerror "
+            + f"{res['default_maxerror']}" + ", default builder:\n\n"
+            + table(["scene", "representatives", "within 2 %", "mean rel. err", "99th pct",
+                     "crop mean luminance diff"], rows) + "\n")
 
 
 def section_bias(res):

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "bounds/geometric_bounds.h"
+#include "bounds/simd4.h"
 
 namespace lc {
 
@@ -43,7 +44,8 @@ inline float minSquaredLengthFast(const Bounds3& v) {
 // maxCosine(vectors, axis) of geometric_bounds.h in float, for several axes against one box: the box's part
 // (scaling, corner lengths, edge distances) is computed once. maxCos returns 1 when the box holds the origin or
 // the ray along the axis meets it, else the best corner and edge critical point plus kFastCosineSlack (capped at
-// 1); -1 for an empty box.
+// 1); -1 for an empty box. The 8 corners and 12 edges go four at a time (simd4.h), each lane computing what the
+// scalar expression would, so the result does not depend on the lane width.
 class CosineBox {
   public:
     explicit CosineBox(const Bounds3& v) {
@@ -75,21 +77,23 @@ class CosineBox {
             sq[k][0] = lo_[k] * lo_[k];
             sq[k][1] = hi_[k] * hi_[k];
         }
-        float minL2 = kInfinity;
-        for (int i = 0; i < 8; ++i) {
-            float l2 = sq[0][i & 1] + sq[1][(i >> 1) & 1] + sq[2][i >> 2];
-            minL2 = std::min(minL2, l2);
-            invLen_[i] = 1 / std::sqrt(l2);
-        }
+        // Corner i takes x from bit 0, y from bit 1, z from bit 2 of i (0: lo, 1: hi); lanes hold corners
+        // 0-3 (z lo) and 4-7 (z hi).
+        F4 xy = F4(sq[0][0], sq[0][1], sq[0][0], sq[0][1]) + F4(sq[1][0], sq[1][0], sq[1][1], sq[1][1]);
+        F4 l2Lo = xy + F4(sq[2][0]), l2Hi = xy + F4(sq[2][1]);
+        float minL2 = std::min(horizontalMin(l2Lo), horizontalMin(l2Hi));
         // A corner within 1e-10 of the origin (at the unit scale): its cosine is ill-conditioned, and the box
         // nearly holds the origin anyway.
         if (!(minL2 > 1e-20f)) {
             state_ = NoBound;
             return;
         }
-        for (int k = 0, i = 0; k < 3; ++k) {
+        invLenLo_ = F4(1.f) / sqrt(l2Lo);
+        invLenHi_ = F4(1.f) / sqrt(l2Hi);
+        // Edges along axis k: the other two axes j1 < j2 take lo/hi from bits 0 and 1 of the lane.
+        for (int k = 0; k < 3; ++k) {
             int j1 = k == 0 ? 1 : 0, j2 = k == 2 ? 1 : 2;
-            for (int e = 0; e < 4; ++e, ++i) w2_[i] = sq[j1][e & 1] + sq[j2][e >> 1];
+            w2_[k] = F4(sq[j1][0], sq[j1][1], sq[j1][0], sq[j1][1]) + F4(sq[j2][0], sq[j2][0], sq[j2][1], sq[j2][1]);
         }
         state_ = Finite;
     }
@@ -121,33 +125,34 @@ class CosineBox {
             prod[k][0] = a[k] * lo_[k];
             prod[k][1] = a[k] * hi_[k];
         }
-        float best = -1;
-        for (int i = 0; i < 8; ++i)
-            best = std::max(best, (prod[0][i & 1] + prod[1][(i >> 1) & 1] + prod[2][i >> 2]) * invLen_[i]);
+        // Corners: dot(a, corner) / |corner|.
+        F4 xy = F4(prod[0][0], prod[0][1], prod[0][0], prod[0][1]) + F4(prod[1][0], prod[1][0], prod[1][1], prod[1][1]);
+        F4 best = maxIgnoringNaN(F4(-1.f), (xy + F4(prod[2][0])) * invLenLo_);
+        best = maxIgnoringNaN(best, (xy + F4(prod[2][1])) * invLenHi_);
         // Edge along axis k with the other coordinates fixed: f(u) = (a_k u + c) / sqrt(u^2 + w2) is at most
         // sqrt(a_k^2 + c^2 / w2) on the whole line (Cauchy-Schwarz), attained at u* = a_k w2 / c when c > 0.
         // Taking it when u* lies in the edge's range (or within rounding of it) can only raise the result.
-        for (int k = 0, i = 0; k < 3; ++k) {
+        for (int k = 0; k < 3; ++k) {
             int j1 = k == 0 ? 1 : 0, j2 = k == 2 ? 1 : 2;
-            for (int e = 0; e < 4; ++e, ++i) {
-                float p1 = prod[j1][e & 1], p2 = prod[j2][e >> 1], c = p1 + p2, w2 = w2_[i];
-                if (!(c > 0) || !(w2 > 0)) continue;
-                // Margins for the rounding of each side of the range test (the products and the sum c).
-                float uc = a[k] * w2, cAbs = std::abs(p1) + std::abs(p2);
-                if (uc < lo_[k] * c - 1e-6f * (std::abs(uc) + std::abs(lo_[k]) * cAbs) ||
-                    uc > hi_[k] * c + 1e-6f * (std::abs(uc) + std::abs(hi_[k]) * cAbs))
-                    continue;
-                best = std::max(best, std::sqrt(a[k] * a[k] + c * c / w2));
-            }
+            F4 p1(prod[j1][0], prod[j1][1], prod[j1][0], prod[j1][1]);
+            F4 p2(prod[j2][0], prod[j2][0], prod[j2][1], prod[j2][1]);
+            F4 c = p1 + p2, w2 = w2_[k], ak(a[k]);
+            // Margins for the rounding of each side of the range test (the products and the sum c).
+            F4 uc = ak * w2, cAbs = abs(p1) + abs(p2), eps(1e-6f);
+            F4 below = F4(lo_[k]) * c - eps * (abs(uc) + F4(std::abs(lo_[k])) * cAbs);
+            F4 above = F4(hi_[k]) * c + eps * (abs(uc) + F4(std::abs(hi_[k])) * cAbs);
+            M4 inRange = (c > F4(0.f)) && (w2 > F4(0.f)) && !(uc < below) && !(uc > above);
+            F4 critical = sqrt(F4(a[k] * a[k]) + c * c / w2);
+            best = maxIgnoringNaN(best, select(inRange, critical, F4(-1.f)));
         }
-        return std::min(1.f, best + kFastCosineSlack);
+        return std::min(1.f, horizontalMax(best) + kFastCosineSlack);
     }
 
   private:
     enum State { Empty, NoBound, Finite } state_ = Empty;
-    float lo_[3], hi_[3];  // the box scaled into [-1, 1]^3
-    float invLen_[8];      // 1 / |corner i|
-    float w2_[12];         // squared distance of edge i's line from the origin
+    float lo_[3], hi_[3];      // the box scaled into [-1, 1]^3
+    F4 invLenLo_, invLenHi_;   // 1 / |corner| for corners 0-3 and 4-7
+    F4 w2_[3];                 // squared distance from the origin of the lines of the edges along each axis
 };
 
 inline float maxCosineFast(const Bounds3& v, const Vec3& unitAxis) { return CosineBox(v).maxCos(unitAxis); }

@@ -37,10 +37,32 @@ ClusterInfo LightTree::info(uint32_t ref, const VPLSet& vpls) const {
 }
 
 // Shared by both builders: fills an inner node from its two children, choosing the representative of one
-// child with probability proportional to its luminance (Lightcuts 4.2: unbiased over tree builds).
+// child with probability proportional to its luminance (Lightcuts 4.2: unbiased over tree builds), or the one
+// nearer the cluster's luminance-weighted mean (RepresentativeChoice::Central). Either way it is a child's
+// representative, so a refinement needs only one new shadow ray.
 class LightTreeBuilder {
   public:
-    LightTreeBuilder(const VPLSet& vpls, LightTree& tree, uint64_t seed) : vpls_(vpls), tree_(tree), seed_(seed) {}
+    LightTreeBuilder(const VPLSet& vpls, LightTree& tree, uint64_t seed, RepresentativeChoice choice)
+        : vpls_(vpls), tree_(tree), seed_(seed), choice_(choice) {
+        if (choice_ == RepresentativeChoice::Central) moments_.resize(tree.nodes_.size());
+    }
+
+    // Sums of luminance-weighted positions and normals of a cluster (Central): its mean is what the
+    // representative should be near.
+    struct Moments {
+        Vec3 p, n;
+        float w = 0;
+    };
+    Moments moments(uint32_t ref) const {
+        if (!isLeaf(ref)) return moments_[ref];
+        const VPL& v = vpls_.lights[leafLight(ref)];
+        float w = std::max(0.f, v.intensity.luminance());
+        bool directional = tree_.kind_ == VPLKind::Directional;
+        Vec3 n = tree_.kind_ == VPLKind::Omni ? Vec3(0.f) : v.n;
+        return {directional ? Vec3(0.f) : v.p * w, n * w, w};
+    }
+    // Sets the scale that turns normal differences into distances (Central), as the top-down split keys do.
+    void setNormalScale(float s) { normalScale_ = s; }
 
     void makeNode(uint32_t index, uint32_t a, uint32_t b) {
         ClusterInfo ia = tree_.info(a, vpls_), ib = tree_.info(b, vpls_);
@@ -51,6 +73,27 @@ class LightTreeBuilder {
         n.coneAxis = cone.axis;
         n.coneCos = cone.cosHalfAngle;
         float la = std::max(0.f, ia.intensity.luminance()), lb = std::max(0.f, ib.intensity.luminance());
+        if (choice_ == RepresentativeChoice::Central) {
+            Moments ma = moments(a), mb = moments(b);
+            Moments& m = moments_[index];
+            m = {ma.p + mb.p, ma.n + mb.n, ma.w + mb.w};
+            if (m.w > 0) {
+                Vec3 meanP = m.p / m.w, meanN = m.n / m.w;
+                bool directional = tree_.kind_ == VPLKind::Directional;
+                auto distance2 = [&](uint32_t light) {
+                    const VPL& v = vpls_.lights[light];
+                    float d2 = directional ? 0.f : lengthSquared(v.p - meanP);
+                    if (tree_.kind_ != VPLKind::Omni) d2 += sqr(normalScale_) * lengthSquared(v.n - meanN);
+                    return d2;
+                };
+                float da = distance2(ia.representative), db = distance2(ib.representative);
+                // Ties (one position) go to the brighter side, then to the first child.
+                n.representative = da < db || (da == db && la >= lb) ? ia.representative : ib.representative;
+                n.child[0] = a;
+                n.child[1] = b;
+                return;
+            }
+        }
         RNG rng(hashValues(seed_, index, a, b));
         float u = rng.uniform();
         n.representative = (la + lb > 0 ? u * (la + lb) < la : u < 0.5f) ? ia.representative : ib.representative;
@@ -241,9 +284,13 @@ class LightTreeBuilder {
     const VPLSet& vpls_;
     LightTree& tree_;
     uint64_t seed_;
+    RepresentativeChoice choice_;
+    std::vector<Moments> moments_;  // per inner node (Central only)
+    float normalScale_ = 1;
 };
 
-LightTree LightTree::build(const VPLSet& vpls, VPLKind kind, TreeBuilder builder, uint64_t seed) {
+LightTree LightTree::build(const VPLSet& vpls, VPLKind kind, TreeBuilder builder, uint64_t seed,
+                           RepresentativeChoice choice) {
     LightTree tree;
     tree.kind_ = kind;
     std::vector<uint32_t> lights;
@@ -252,7 +299,12 @@ LightTree LightTree::build(const VPLSet& vpls, VPLKind kind, TreeBuilder builder
     tree.lightCount_ = lights.size();
     if (lights.empty()) return tree;
     tree.nodes_.resize(lights.size() - 1);
-    LightTreeBuilder b(vpls, tree, hashValues(seed, uint64_t(kind)));
+    LightTreeBuilder b(vpls, tree, hashValues(seed, uint64_t(kind)), choice);
+    if (choice == RepresentativeChoice::Central) {
+        Bounds3 all;
+        for (uint32_t i : lights) all.expand(vpls.lights[i].p);
+        b.setNormalScale(kind == VPLKind::Directional ? 1.f : 0.25f * length(all.diagonal()));
+    }
     if (builder == TreeBuilder::TopDown)
         b.topDown(lights);
     else

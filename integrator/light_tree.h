@@ -1,7 +1,7 @@
 // Light trees (Lightcuts section 4.2): a binary tree per VPL kind whose inner nodes are clusters with a
-// summed intensity, bounds of their lights' positions and directions, and a representative light drawn in
-// proportion to intensity. Leaves are the VPLs themselves (no node storage), so a tree of n lights keeps
-// n - 1 nodes of 64 bytes.
+// summed intensity, bounds of their lights' positions and directions, and a representative light: one of the
+// children's representatives, drawn in proportion to intensity (the paper) or the one nearer the cluster's
+// mean. Leaves are the VPLs themselves (no node storage), so a tree of n lights keeps n - 1 nodes of 64 bytes.
 #pragma once
 
 #include <cstdint>
@@ -35,6 +35,12 @@ struct ClusterInfo {
     uint32_t representative;
 };
 
+// How an inner node's representative is chosen among its two children's representatives.
+enum class RepresentativeChoice {
+    Random,   // in proportion to luminance (Lightcuts 4.2): unbiased over tree builds (treeseed)
+    Central,  // the one nearer the cluster's luminance-weighted mean position and normal: deterministic
+};
+
 enum class TreeBuilder {
     TopDown,   // median split on the longest axis of positions (and scaled normals)
     BottomUp,  // greedy agglomeration by the paper's metric, locally ordered (Meister & Bittner 2018)
@@ -44,8 +50,9 @@ class LightTree {
   public:
     LightTree() = default;
     // Builds the tree over the lights of `kind` in `vpls` (none: an empty tree). `seed` drives the choice of
-    // representatives. Parallel over subtrees.
-    static LightTree build(const VPLSet& vpls, VPLKind kind, TreeBuilder builder, uint64_t seed);
+    // representatives (RepresentativeChoice::Random). Parallel over subtrees.
+    static LightTree build(const VPLSet& vpls, VPLKind kind, TreeBuilder builder, uint64_t seed,
+                           RepresentativeChoice choice = RepresentativeChoice::Random);
 
     VPLKind kind() const { return kind_; }
     bool empty() const { return lightCount_ == 0; }

@@ -16,6 +16,7 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
     s.maxCutSize = params.getOneInt("maxcutsize", 1000);
     s.minError = params.getOneFloat("minerror", 1e-4f);
     std::string b = params.getOneString("treebuilder", "bottomup");
+    std::string rep = params.getOneString("representative", "central");
     s.treeSeed = params.getOneInt("treeseed", -1);
     s.adaptiveShadow = params.getOneFloat("adaptiveshadow", 0.f);
     if (!(s.adaptiveShadow >= 0 && s.adaptiveShadow < 1))
@@ -33,12 +34,17 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
         s.builder = TreeBuilder::BottomUp;
     else
         errorAt(params.locationOf("treebuilder"), "unknown \"treebuilder\" \"" + b + "\" (bottomup, topdown)");
+    if (rep == "random")
+        s.representatives = RepresentativeChoice::Random;
+    else if (rep != "central")
+        errorAt(params.locationOf("representative"), "unknown \"representative\" \"" + rep + "\" (random, central)");
     return s;
 }
 
 std::string LightcutSettings::toString() const {
     return "maxerror " + std::to_string(maxError) + " maxcutsize " + std::to_string(maxCutSize) + " minerror " +
            std::to_string(minError) + " treebuilder " + (builder == TreeBuilder::TopDown ? "topdown" : "bottomup") +
+           (representatives == RepresentativeChoice::Random ? " representative random" : "") +
            (treeSeed >= 0 ? " treeseed " + std::to_string(treeSeed) : "") +
            (adaptiveShadow > 0 ? " adaptiveshadow " + std::to_string(adaptiveShadow) : "");
 }
@@ -49,10 +55,11 @@ size_t LightForest::memoryBytes() const {
     return m;
 }
 
-LightForest LightForest::build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed) {
+LightForest LightForest::build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed,
+                               RepresentativeChoice choice) {
     auto t0 = std::chrono::steady_clock::now();
     LightForest f;
-    for (int k = 0; k < kVPLKindCount; ++k) f.trees[size_t(k)] = LightTree::build(vpls, VPLKind(k), builder, seed);
+    for (int k = 0; k < kVPLKindCount; ++k) f.trees[size_t(k)] = LightTree::build(vpls, VPLKind(k), builder, seed, choice);
     f.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return f;
 }

@@ -10,7 +10,11 @@
 // |               |         |          | unshadowed estimate (dark and shadowed points stop refining)        |
 // | treebuilder   | string  | bottomup | "bottomup" or "topdown" (see light_tree.h); bottom-up gives ~40%    |
 // |               |         |          | smaller cuts on the benchmark scenes (docs/bench/lightcuts.md)      |
-// | treeseed      | integer | vplseed  | seed of the representatives' draw (the VPLs stay those of vplseed)  |
+// | representative| string  | central  | "central": each node keeps the child representative nearer its      |
+// |               |         |          | luminance-weighted mean (deterministic); "random": drawn in          |
+// |               |         |          | proportion to luminance (the paper's; unbiased over tree builds)     |
+// | treeseed      | integer | vplseed  | seed of the random representatives' draw (the VPLs stay those of     |
+// |               |         |          | vplseed)                                                            |
 // | adaptiveshadow| float   | 0 (off)  | Ward-style adaptive shadow test: a representative whose cluster can  |
 // |               |         |          | add at most this fraction of the threshold gets the cut's visibility |
 // |               |         |          | ratio so far instead of a shadow ray                                |
@@ -31,6 +35,7 @@ struct LightcutSettings {
     int maxCutSize = 1000;
     float minError = 1e-4f;
     TreeBuilder builder = TreeBuilder::BottomUp;
+    RepresentativeChoice representatives = RepresentativeChoice::Central;
     int64_t treeSeed = -1;  // < 0: the VPL seed
     float adaptiveShadow = 0;
     static LightcutSettings fromParams(const ParameterDictionary& params);
@@ -52,7 +57,8 @@ struct LightForest {
     std::array<LightTree, kVPLKindCount> trees;
     double buildSeconds = 0;
     size_t memoryBytes() const;
-    static LightForest build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed);
+    static LightForest build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed,
+                             RepresentativeChoice choice = RepresentativeChoice::Random);
 };
 
 // The error bound M^u G^u |I_C| (luminance) of a cluster at a shading point; 0 when no light of the cluster

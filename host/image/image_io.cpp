@@ -245,11 +245,15 @@ Image readImage(const std::string& path, std::map<std::string, std::string>* met
     return img;
 }
 
+bool isWritableImagePath(const std::string& path) {
+    std::string ext = lowerExtension(path);
+    return ext == ".exr" || ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff";
+}
+
 void writeImage(const std::string& path, const Image& image, const OutputSettings& settings) {
     std::string ext = lowerExtension(path);
     bool exr = ext == ".exr";
-    bool display = ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff";
-    if (!exr && !display)
+    if (!isWritableImagePath(path))
         throw std::runtime_error("cannot write image " + inQuotes(path) + ": unsupported extension " +
                                  inQuotes(ext) + " (supported: " + kSupported + ")");
     int nc = image.channels();

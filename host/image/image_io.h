@@ -41,6 +41,8 @@ struct OutputSettings {
 // display-referred 8-bit RGB. The file is written to a temporary beside the target and renamed on success,
 // so a failure never leaves a clobbered or half-written target. Throws std::runtime_error on failure.
 void writeImage(const std::string& path, const Image& image, const OutputSettings& settings);
+// Whether writeImage accepts this path's extension (so a run can refuse a bad --outfile before rendering).
+bool isWritableImagePath(const std::string& path);
 
 // The OCIO config the project ships (found next to the executable's install tree or the source tree).
 std::string defaultOcioConfigPath();

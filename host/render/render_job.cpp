@@ -72,11 +72,9 @@ RenderResult renderScene(Scene& scene, const RenderOptions& options, const std::
 }
 
 static void checkOutputExtension(const std::string& outfile, const std::string& sceneFile) {
-    // Fail before rendering, not after, when the output format is unknown.
-    size_t dot = outfile.find_last_of('.');
-    std::string ext = dot == std::string::npos ? "" : outfile.substr(dot);
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".exr" && ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".tif" && ext != ".tiff")
+    // Fail before rendering, not after, when the output format is unknown (the writer's own test: a name
+    // such as "dir/.exr" has no extension).
+    if (!isWritableImagePath(outfile))
         errorAt(FileLoc{sceneFile}, "output file \"" + outfile +
                                         "\" has an unsupported extension (use .exr, .png, .jpg or .tif)");
 }

@@ -73,6 +73,18 @@ else
   failures=$((failures + 1)); echo "FAIL good scene"; cat stats.json 2>/dev/null
 fi
 
+# An output name without an extension ("dir/.exr" names a hidden file ".exr") is refused before rendering,
+# by the writer's own test (it used to render first and fail in the writer).
+mkdir -p outdir
+"$lcrender" --quiet --outfile outdir/.exr good.pbrt > stdout.txt 2> stderr.txt
+rc=$?
+if [ $rc -eq 1 ] && grep -q 'output file "outdir/.exr" has an unsupported extension' stderr.txt &&
+   [ ! -e outdir/.exr ]; then
+  passed=$((passed + 1)); echo "ok   output name without an extension refused before rendering"
+else
+  failures=$((failures + 1)); echo "FAIL output name without an extension (exit $rc):"; cat stderr.txt
+fi
+
 # Resources: a VPL count that cannot fit in memory is refused before anything is built.
 printf 'precious bytes' > out.png
 expect_error "VPL count beyond memory" "error:.*vpls.*MiB" --integrator 'lightcuts "integer vpls" [2000000000]' good.pbrt

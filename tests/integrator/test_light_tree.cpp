@@ -96,4 +96,42 @@ TEST(LightTree, RepresentativeFrequencyFollowsIntensity) {
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(counts[i] / double(builds), w[i] / 10.0, 0.015) << "light " << i;
 }
 
+// Central representatives: valid trees, the same for every seed, and each node keeps the child representative
+// nearer the cluster's luminance-weighted mean.
+TEST_P(TreeBuilders, CentralRepresentativesAreValidAndIgnoreTheSeed) {
+    VPLSet vpls = randomVPLs(4000, 11);
+    for (int k = 0; k < kVPLKindCount; ++k) {
+        LightTree a = LightTree::build(vpls, VPLKind(k), GetParam(), 1, RepresentativeChoice::Central);
+        LightTree b = LightTree::build(vpls, VPLKind(k), GetParam(), 2, RepresentativeChoice::Central);
+        LightTree r = LightTree::build(vpls, VPLKind(k), GetParam(), 1, RepresentativeChoice::Random);
+        EXPECT_EQ(a.validate(vpls), "") << "kind " << k;
+        int differFromRandom = 0;
+        for (uint32_t i = 0; i + 1 < a.lightCount(); ++i) {
+            EXPECT_EQ(a.node(i).representative, b.node(i).representative);
+            differFromRandom += a.node(i).representative != r.node(i).representative;
+        }
+        EXPECT_GT(differFromRandom, 0) << "kind " << k;  // the same tree shape, other choices
+    }
+}
+
+TEST(LightTree, CentralRepresentativeIsNearerTheWeightedMean) {
+    // Lights at x = 0, 1, 2, 10 with luminances 1, 3, 3, 1: the median split pairs {0, 1} (mean 0.75: light 1)
+    // and {2, 10} (mean 4: light 2); the root's mean 19/8 is nearer light 2 than light 1.
+    VPLSet vpls;
+    const float x[4] = {0, 1, 2, 10}, w[4] = {1, 3, 3, 1};
+    for (int i = 0; i < 4; ++i) {
+        VPL v;
+        v.kind = VPLKind::Omni;
+        v.p = Point3(x[i], 0, 0);
+        v.intensity = RGB(w[i]);
+        vpls.lights.push_back(v);
+    }
+    LightTree t = LightTree::build(vpls, VPLKind::Omni, TreeBuilder::TopDown, 0, RepresentativeChoice::Central);
+    ASSERT_EQ(t.validate(vpls), "");
+    const LightTreeNode& root = t.node(t.root());
+    EXPECT_EQ(root.representative, 2u);
+    EXPECT_EQ(t.node(root.child[0]).representative, 1u);
+    EXPECT_EQ(t.node(root.child[1]).representative, 2u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Both, TreeBuilders, ::testing::Values(TreeBuilder::TopDown, TreeBuilder::BottomUp));

@@ -121,7 +121,7 @@ class LightcutsIntegrator final : public VPLIntegratorBase {
   private:
     void preprocessMore(RenderContext& ctx) override {
         uint64_t treeSeed = settings_.treeSeed >= 0 ? uint64_t(settings_.treeSeed) : vplSettings_.seed;
-        forest_ = LightForest::build(vpls_, settings_.builder, treeSeed);
+        forest_ = LightForest::build(vpls_, settings_.builder, treeSeed, settings_.representatives);
         // The absolute floor: minerror times the mean radiance of a coarse pass over the image (without a
         // floor), so that dark and shadowed points stop refining at an error nobody can see.
         evaluator_ = std::make_unique<LightcutEvaluator>(vpls_, forest_, host_, settings_, 0.f);
