@@ -19,17 +19,22 @@ Camera::Camera(const AnimatedTransform& renderFromCamera, const CameraSettings& 
       shutterClose_(s.shutterClose),
       lensRadius_(lensRadius),
       focalDistance_(focalDistance),
-      medium_(medium) {}
+      medium_(medium),
+      interpolates_(renderFromCamera.isAnimated() && renderFromCamera.time1 > renderFromCamera.time0) {}
 
 Ray Camera::toRender(const Ray& r) const {
     Ray out = r;
+    out.medium = medium_;
     const AnimatedTransform& at = renderFromCamera_;
-    Transform t = at.start;
-    if (at.isAnimated() && at.time1 > at.time0)
-        t = lerpTransform(clampf((r.time - at.time0) / (at.time1 - at.time0), 0, 1), at.start, at.end);
+    if (!interpolates_) {
+        // Static camera (the common case): no copy of the transform, no matrix comparison per ray.
+        out.o = at.start.applyPoint(r.o);
+        out.d = normalize(at.start.applyVector(r.d));
+        return out;
+    }
+    Transform t = lerpTransform(clampf((r.time - at.time0) / (at.time1 - at.time0), 0, 1), at.start, at.end);
     out.o = t.applyPoint(r.o);
     out.d = normalize(t.applyVector(r.d));
-    out.medium = medium_;
     return out;
 }
 

@@ -44,6 +44,7 @@ class Camera {
     float shutterOpen_, shutterClose_;
     float lensRadius_, focalDistance_;
     const Medium* medium_;
+    bool interpolates_;  // toRender interpolates the transform over the shutter (animated camera)
     Transform cameraFromRaster_;
 };
 

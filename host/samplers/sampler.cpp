@@ -95,7 +95,7 @@ void PaddedSobolSampler::computeKeys(int dim, DimKeys* k) const {
     for (int round = 0; round < 4; ++round) {
         uint64_t r = (h2 << (16 * round)) | (h2 >> ((64 - 16 * round) & 63));
         r ^= 0x9E3779B97F4A7C15ULL * uint64_t(round + 1);
-        k->xorKey[round] = uint32_t(r);
+        k->xorKey[round] = uint32_t(r) & permMask_;
         k->mulKey[round] = uint32_t(r >> 32) | 1u;
     }
 }

@@ -76,13 +76,12 @@ class StratifiedSampler : public Sampler {
 
 namespace padded_sobol {
 
-// Bit reversal of a 32-bit value.
+// Bit reversal of a 32-bit value: a byte swap (one instruction) and bit swaps within the bytes.
 inline uint32_t reverseBits32(uint32_t v) {
-    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
-    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    v = __builtin_bswap32(v);
     v = ((v >> 4) & 0x0F0F0F0Fu) | ((v & 0x0F0F0F0Fu) << 4);
-    v = ((v >> 8) & 0x00FF00FFu) | ((v & 0x00FF00FFu) << 8);
-    return (v >> 16) | (v << 16);
+    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    return ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
 }
 
 // Nested uniform (Owen) scramble of a 32-bit fixed-point value v, Burley 2020 ("Practical Hash-based Owen
@@ -98,7 +97,9 @@ inline uint32_t laineKarrasPermutation(uint32_t v, uint32_t seed) {
     return v;
 }
 
-inline float toUnitFloat(uint32_t v) { return std::min(float(v) * 0x1p-32f, 0x1.fffffep-1f); }
+// The top 24 bits as a float in [0, 1): exact (a float's mantissa holds them), so no value rounds up to 1 and
+// each 2^-k stratum maps into itself.
+inline float toUnitFloat(uint32_t v) { return float(int32_t(v >> 8)) * 0x1p-24f; }
 
 // The second Sobol dimension: its generator matrix is Pascal's triangle mod 2 (direction numbers
 // v_j = v_{j-1} ^ (v_{j-1} >> 1)); the first is van der Corput, reverseBits32.
@@ -167,7 +168,7 @@ class PaddedSobolSampler final : public Sampler {
     struct DimKeys {
         uint32_t stamp = 0;  // valid when equal to stamp_
         uint32_t owen0 = 0, owen1 = 0;
-        uint32_t xorKey[4] = {}, mulKey[4] = {};
+        uint32_t xorKey[4] = {}, mulKey[4] = {};  // xorKey masked to [0, 2^bits)
     };
     static constexpr int kCachedDims = 96;
     void computeKeys(int dim, DimKeys* k) const;
@@ -191,9 +192,10 @@ class PaddedSobolSampler final : public Sampler {
         if (spp_ <= 1) return indexBase_;
         uint32_t v = indexLow_;
         do {
+            // xorKey is masked already, and a product's low bits depend only on its factors' low bits: one
+            // mask per round keeps v in [0, 2^bits) before the xorshift.
             for (int round = 0; round < 4; ++round) {
-                v = (v ^ k.xorKey[round]) & permMask_;
-                v = (v * k.mulKey[round]) & permMask_;
+                v = ((v ^ k.xorKey[round]) * k.mulKey[round]) & permMask_;
                 v ^= v >> permShift_;
             }
         } while (v >= uint32_t(spp_));
