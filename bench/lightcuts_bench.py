@@ -40,6 +40,8 @@ SCENES = {
                 "crop_center": (0.5, 0.6875), "emitter_threshold": 2.0},
     "killeroo": {"file": "scenes/killeroos/killeroo-simple.pbrt", "label": "Killeroos (coated diffuse)",
                  "crop_center": (0.5, 0.59375), "emitter_threshold": 2.0},
+    "gold": {"file": "scenes/killeroos/killeroo-coated-gold.pbrt", "label": "Killeroos (coated conductor)",
+             "crop_center": (0.5, 0.59375), "emitter_threshold": 2.0},
 }
 
 MODES = {

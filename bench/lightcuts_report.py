@@ -35,7 +35,7 @@ def write_all(res, figs, docs):
 
 def plot_time_vs_error(res, path):
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    for (key, sc), color in zip(res["scenes"].items(), ("tab:blue", "tab:red")):
+    for (key, sc), color in zip(res["scenes"].items(), ("tab:blue", "tab:red", "tab:olive")):
         rows = sc["crop"]["sweep"]
         t = [r["render_seconds"] for r in rows]
         for ax, metric in zip(axes, ("rel_error_mean", "rel_error_p99")):
@@ -271,9 +271,9 @@ def section_setup(res):
                  f"(`--reuse`, same command line and binary); the {res['renders']} renders took "
                  f"{res['render_wall_total_seconds'] / 60:.1f} minutes of wall time in sum")
     return (when + ".\n\n"
-            f"- Machine: {m['cpu']}, **{m['cores']} cores shared with other processes** (other helpers built "
-            f"and tested at the same time); {load_summary(res)}. Times are wall-clock and were measured under "
-            "that load; the CPU-time ratios (user + system of the lcrender process) are less sensitive to it.\n"
+            f"- Machine: {m['cpu']}, **{m['cores']} cores, possibly shared with other processes**; "
+            f"{load_summary(res)} (a load above 0 before a render means other work ran). Times are wall-clock "
+            "and were measured under that load; the CPU-time ratios (user + system of the lcrender process) are less sensitive to it.\n"
             f"- lcrender: `{res['lcrender']}` built {res['lcrender_mtime']}, git {g['commit']} "
             f"({g['modified_tracked_files']} tracked files modified in the work tree), `--nthreads "
             f"{res['nthreads']}`, `--spp 1` for VPL methods.\n"
@@ -550,7 +550,9 @@ def markdown(res):
     return ("# Lightcuts benchmark\n\n"
             "Written by `bench/lightcuts_bench.py` from its measurements (numbers in `lightcuts.json` beside this "
             f"file; images and per-render stats in `{out_dir}`, not kept in git). Scenes: `scenes/cornell-box/"
-            "scene-v4.pbrt` (diffuse) and `scenes/killeroos/killeroo-simple.pbrt` (coated diffuse).\n\n"
+            "scene-v4.pbrt` (diffuse), `scenes/killeroos/killeroo-simple.pbrt` (coated diffuse) and "
+            "`scenes/killeroos/killeroo-coated-gold.pbrt` (coated conductor, not among the issue's target "
+            "scenes).\n\n"
             + section_setup(res) + "\n## Targets\n\n" + targets(res) + "\n" + observations(res) + "\n"
             + section_accuracy(res) + "\n"
             + section_bias(res) + "\n" + section_sweep(res) + "\n" + section_scaling(res) + "\n"

@@ -160,6 +160,8 @@ class CoatedConductorBxDF final : public BxDF {
     // Directional albedo of the trapped-light term, e h(wo) (for tests).
     RGB trappedAlbedo(const Vec3& wo) const;
 
+    void describeLobes(const Vec3& wo, MaterialLobes* lobes) const override;
+
   private:
     struct LobeWeights {
         float top = 0, base = 0, trap = 0;  // selection probabilities (sum 1), or all 0 when nothing reflects
