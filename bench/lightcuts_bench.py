@@ -107,7 +107,8 @@ def git_info():
         r = subprocess.run(["git", *args], cwd=REPO_ROOT, capture_output=True, text=True)
         return r.stdout.strip() if r.returncode == 0 else None
 
-    dirty = git("status", "--porcelain", "--untracked-files=no")
+    # The bench's own outputs (docs/bench/) do not count: an earlier run leaves them modified.
+    dirty = git("status", "--porcelain", "--untracked-files=no", "--", ".", ":(exclude)docs/bench")
     return {"commit": git("rev-parse", "HEAD"), "modified_tracked_files": len(dirty.splitlines()) if dirty else 0}
 
 

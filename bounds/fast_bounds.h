@@ -93,7 +93,8 @@ class CosineBox {
         // Edges along axis k: the other two axes j1 < j2 take lo/hi from bits 0 and 1 of the lane.
         for (int k = 0; k < 3; ++k) {
             int j1 = k == 0 ? 1 : 0, j2 = k == 2 ? 1 : 2;
-            w2_[k] = F4(sq[j1][0], sq[j1][1], sq[j1][0], sq[j1][1]) + F4(sq[j2][0], sq[j2][0], sq[j2][1], sq[j2][1]);
+            w2_[k] = F4(sq[j1][0], sq[j1][1], sq[j1][0], sq[j1][1]) +
+                     F4(sq[j2][0], sq[j2][0], sq[j2][1], sq[j2][1]);
         }
         state_ = Finite;
     }
@@ -126,7 +127,8 @@ class CosineBox {
             prod[k][1] = a[k] * hi_[k];
         }
         // Corners: dot(a, corner) / |corner|.
-        F4 xy = F4(prod[0][0], prod[0][1], prod[0][0], prod[0][1]) + F4(prod[1][0], prod[1][0], prod[1][1], prod[1][1]);
+        F4 xy = F4(prod[0][0], prod[0][1], prod[0][0], prod[0][1]) +
+                F4(prod[1][0], prod[1][0], prod[1][1], prod[1][1]);
         F4 best = maxIgnoringNaN(F4(-1.f), (xy + F4(prod[2][0])) * invLenLo_);
         best = maxIgnoringNaN(best, (xy + F4(prod[2][1])) * invLenHi_);
         // Edge along axis k with the other coordinates fixed: f(u) = (a_k u + c) / sqrt(u^2 + w2) is at most

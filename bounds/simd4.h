@@ -35,7 +35,9 @@ inline M4 operator<(F4 a, F4 b) { return {_mm_cmplt_ps(a.v, b.v)}; }
 inline M4 operator>(F4 a, F4 b) { return {_mm_cmpgt_ps(a.v, b.v)}; }
 inline M4 operator&&(M4 a, M4 b) { return {_mm_and_ps(a.v, b.v)}; }
 inline M4 operator!(M4 a) { return {_mm_xor_ps(a.v, _mm_castsi128_ps(_mm_set1_epi32(-1)))}; }
-inline F4 select(M4 mask, F4 a, F4 b) { return F4(_mm_or_ps(_mm_and_ps(mask.v, a.v), _mm_andnot_ps(mask.v, b.v))); }
+inline F4 select(M4 mask, F4 a, F4 b) {
+    return F4(_mm_or_ps(_mm_and_ps(mask.v, a.v), _mm_andnot_ps(mask.v, b.v)));
+}
 inline float horizontalMax(F4 a) {
     __m128 m = _mm_max_ps(a.v, _mm_shuffle_ps(a.v, a.v, _MM_SHUFFLE(2, 3, 0, 1)));
     m = _mm_max_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 0, 3, 2)));
@@ -75,7 +77,9 @@ inline F4 abs(F4 a) { return F4(std::abs(a.v[0]), std::abs(a.v[1]), std::abs(a.v
 inline F4 maxIgnoringNaN(F4 keep, F4 x) { return lanes(keep, x, [](float k, float y) { return k < y ? y : k; }); }
 inline M4 operator<(F4 a, F4 b) { return compare(a, b, [](float x, float y) { return x < y; }); }
 inline M4 operator>(F4 a, F4 b) { return compare(a, b, [](float x, float y) { return x > y; }); }
-inline M4 operator&&(M4 a, M4 b) { return {{a.v[0] && b.v[0], a.v[1] && b.v[1], a.v[2] && b.v[2], a.v[3] && b.v[3]}}; }
+inline M4 operator&&(M4 a, M4 b) {
+    return {{a.v[0] && b.v[0], a.v[1] && b.v[1], a.v[2] && b.v[2], a.v[3] && b.v[3]}};
+}
 inline M4 operator!(M4 a) { return {{!a.v[0], !a.v[1], !a.v[2], !a.v[3]}}; }
 inline F4 select(M4 mask, F4 a, F4 b) {
     F4 r;

@@ -72,12 +72,19 @@ class LightTreeBuilder {
         DirectionCone cone = tree_.kind_ == VPLKind::Omni ? DirectionCone::sphere() : mergeCones(ia.cone, ib.cone);
         n.coneAxis = cone.axis;
         n.coneCos = cone.cosHalfAngle;
+        n.representative = chooseRepresentative(index, a, b, ia, ib);
+        n.child[0] = a;
+        n.child[1] = b;
+    }
+
+    uint32_t chooseRepresentative(uint32_t index, uint32_t a, uint32_t b, const ClusterInfo& ia,
+                                  const ClusterInfo& ib) {
         float la = std::max(0.f, ia.intensity.luminance()), lb = std::max(0.f, ib.intensity.luminance());
         if (choice_ == RepresentativeChoice::Central) {
             Moments ma = moments(a), mb = moments(b);
             Moments& m = moments_[index];
             m = {ma.p + mb.p, ma.n + mb.n, ma.w + mb.w};
-            if (m.w > 0) {
+            if (m.w > 0) {  // else (all dark) the draw below
                 Vec3 meanP = m.p / m.w, meanN = m.n / m.w;
                 bool directional = tree_.kind_ == VPLKind::Directional;
                 auto distance2 = [&](uint32_t light) {
@@ -88,17 +95,12 @@ class LightTreeBuilder {
                 };
                 float da = distance2(ia.representative), db = distance2(ib.representative);
                 // Ties (one position) go to the brighter side, then to the first child.
-                n.representative = da < db || (da == db && la >= lb) ? ia.representative : ib.representative;
-                n.child[0] = a;
-                n.child[1] = b;
-                return;
+                return da < db || (da == db && la >= lb) ? ia.representative : ib.representative;
             }
         }
         RNG rng(hashValues(seed_, index, a, b));
         float u = rng.uniform();
-        n.representative = (la + lb > 0 ? u * (la + lb) < la : u < 0.5f) ? ia.representative : ib.representative;
-        n.child[0] = a;
-        n.child[1] = b;
+        return (la + lb > 0 ? u * (la + lb) < la : u < 0.5f) ? ia.representative : ib.representative;
     }
 
     // --- Top-down: median split on the widest axis of the split keys ---

@@ -37,7 +37,11 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
     if (rep == "random")
         s.representatives = RepresentativeChoice::Random;
     else if (rep != "central")
-        errorAt(params.locationOf("representative"), "unknown \"representative\" \"" + rep + "\" (random, central)");
+        errorAt(params.locationOf("representative"),
+                "unknown \"representative\" \"" + rep + "\" (central, random)");
+    if (params.has("treeseed") && s.representatives != RepresentativeChoice::Random)
+        errorAt(params.locationOf("treeseed"),
+                "\"treeseed\" only draws random representatives: add \"string representative\" \"random\"");
     return s;
 }
 
@@ -59,7 +63,8 @@ LightForest LightForest::build(const VPLSet& vpls, TreeBuilder builder, uint64_t
                                RepresentativeChoice choice) {
     auto t0 = std::chrono::steady_clock::now();
     LightForest f;
-    for (int k = 0; k < kVPLKindCount; ++k) f.trees[size_t(k)] = LightTree::build(vpls, VPLKind(k), builder, seed, choice);
+    for (int k = 0; k < kVPLKindCount; ++k)
+        f.trees[size_t(k)] = LightTree::build(vpls, VPLKind(k), builder, seed, choice);
     f.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return f;
 }

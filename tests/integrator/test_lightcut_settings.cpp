@@ -1,0 +1,97 @@
+// LightcutSettings::fromParams: defaults (docs/lightcuts.md) and errors at the parameter's location.
+#include <gtest/gtest.h>
+
+#include "host/core/error.h"
+#include "integrator/lightcut.h"
+
+using namespace lc;
+
+namespace {
+
+ParsedParameter param(const std::string& type, const std::string& name, int line) {
+    ParsedParameter p;
+    p.type = type;
+    p.name = name;
+    p.loc = FileLoc{"scene.pbrt", line, 7};
+    return p;
+}
+ParsedParameter stringParam(const std::string& name, const std::string& v, int line) {
+    ParsedParameter p = param("string", name, line);
+    p.strings = {v};
+    return p;
+}
+ParsedParameter intParam(const std::string& name, int v, int line) {
+    ParsedParameter p = param("integer", name, line);
+    p.ints = {v};
+    return p;
+}
+ParsedParameter floatParam(const std::string& name, float v, int line) {
+    ParsedParameter p = param("float", name, line);
+    p.floats = {v};
+    return p;
+}
+
+const FileLoc kLoc{"scene.pbrt", 2, 1};
+
+// The error's line, or 0 when fromParams accepts the parameters.
+int errorLine(ParsedParameterVector params, std::string* message = nullptr) {
+    ParameterDictionary dict(std::move(params), kLoc);
+    try {
+        LightcutSettings::fromParams(dict);
+    } catch (const SceneError& e) {
+        if (message) *message = e.message();
+        return e.location().line;
+    }
+    return 0;
+}
+
+}  // namespace
+
+TEST(LightcutSettings, Defaults) {
+    ParameterDictionary empty({}, kLoc);
+    LightcutSettings s = LightcutSettings::fromParams(empty);
+    EXPECT_EQ(s.maxError, 0.02f);
+    EXPECT_EQ(s.maxCutSize, 1000);
+    EXPECT_EQ(s.minError, 1e-4f);
+    EXPECT_EQ(s.builder, TreeBuilder::BottomUp);
+    EXPECT_EQ(s.representatives, RepresentativeChoice::Central);
+    EXPECT_EQ(s.treeSeed, -1);
+    EXPECT_EQ(s.adaptiveShadow, 0.f);
+}
+
+TEST(LightcutSettings, ReadsEveryParameter) {
+    ParameterDictionary dict({floatParam("maxerror", 0.01f, 3), intParam("maxcutsize", 50, 4),
+                              floatParam("minerror", 0.f, 5), stringParam("treebuilder", "topdown", 6),
+                              stringParam("representative", "random", 7), intParam("treeseed", 9, 8),
+                              floatParam("adaptiveshadow", 0.25f, 9)},
+                             kLoc);
+    LightcutSettings s = LightcutSettings::fromParams(dict);
+    EXPECT_EQ(s.maxError, 0.01f);
+    EXPECT_EQ(s.maxCutSize, 50);
+    EXPECT_EQ(s.minError, 0.f);
+    EXPECT_EQ(s.builder, TreeBuilder::TopDown);
+    EXPECT_EQ(s.representatives, RepresentativeChoice::Random);
+    EXPECT_EQ(s.treeSeed, 9);
+    EXPECT_EQ(s.adaptiveShadow, 0.25f);
+    EXPECT_NE(s.toString().find("representative random"), std::string::npos);
+}
+
+TEST(LightcutSettings, BadValuesFailAtTheirLine) {
+    std::string msg;
+    EXPECT_EQ(errorLine({stringParam("representative", "median", 5)}, &msg), 5);
+    EXPECT_NE(msg.find("central, random"), std::string::npos) << msg;
+    EXPECT_EQ(errorLine({stringParam("treebuilder", "sah", 6)}), 6);
+    EXPECT_EQ(errorLine({floatParam("maxerror", 0.f, 7)}), 7);
+    EXPECT_EQ(errorLine({intParam("maxcutsize", 0, 8)}), 8);
+    EXPECT_EQ(errorLine({floatParam("minerror", -1.f, 9)}), 9);
+    EXPECT_EQ(errorLine({floatParam("adaptiveshadow", 1.f, 10)}), 10);
+    EXPECT_EQ(errorLine({stringParam("representative", "random", 3), intParam("treeseed", -2, 11)}), 11);
+}
+
+// treeseed only draws random representatives: with the default central ones it would silently do nothing.
+TEST(LightcutSettings, TreeSeedNeedsRandomRepresentatives) {
+    std::string msg;
+    EXPECT_EQ(errorLine({intParam("treeseed", 3, 4)}, &msg), 4);
+    EXPECT_NE(msg.find("representative"), std::string::npos) << msg;
+    EXPECT_EQ(errorLine({intParam("treeseed", 3, 4), stringParam("representative", "random", 5)}), 0);
+}
