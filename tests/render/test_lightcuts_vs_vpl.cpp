@@ -1,27 +1,28 @@
-// Lightcuts approximates the brute-force sum over the same VPLs. On the Cornell box at low resolution and one
-// sample per pixel (one shading point each, the same in both integrators): every pixel's difference from the
-// vpl integrator is within the cut's error bound (the lightcuts.errorbound AOV), the mean relative error is
-// below maxerror, and far fewer shadow rays are cast.
+// Lightcuts approximates the brute-force sum over the same VPLs. At low resolution and one sample per pixel (one
+// shading point each, the same in both integrators): every pixel's difference from the vpl integrator is within
+// the cut's error bound (the lightcuts.errorbound AOV), the mean relative error is below maxerror, and far fewer
+// shadow rays are cast. On the Cornell box (diffuse) and on the coated-gold killeroos (coatedconductor, whose
+// material bound was once unbounded: its cuts stopped at maxcutsize in arbitrary order, 22% mean error here).
 #include "render_test_util.h"
 
 using namespace lc;
 
-static RenderResult renderCornell(const std::string& integrator) {
+static RenderResult renderAt(const std::string& file, int resolution, const std::string& integrator) {
     SceneOverrides ov;
-    ov.xResolution = ov.yResolution = 40;
+    ov.xResolution = ov.yResolution = resolution;
     ov.spp = 1;
     ov.integrator = parseIntegratorSpec(integrator);
-    std::unique_ptr<Scene> scene = loadScene("scenes/cornell-box/scene-v4.pbrt", ov);
+    std::unique_ptr<Scene> scene = loadScene(file, ov);
     RenderOptions opt;
     opt.quiet = true;
     opt.nThreads = 2;
     return renderScene(*scene, opt);
 }
 
-TEST(LightcutsVsVPL, CornellBoxPixelsWithinTheirErrorBoundOfBruteForce) {
+static void expectWithinBoundsOfBruteForce(const std::string& file, int resolution) {
     const std::string vpls = " \"integer vpls\" [4000] \"integer vplseed\" [3]";
-    RenderResult lc = renderCornell("lightcuts" + vpls);
-    RenderResult ref = renderCornell("vpl" + vpls);
+    RenderResult lc = renderAt(file, resolution, "lightcuts" + vpls);
+    RenderResult ref = renderAt(file, resolution, "vpl" + vpls);
     ASSERT_TRUE(test::allFinite(lc.image));
     EXPECT_EQ(lc.stats.number("vpl_count"), ref.stats.number("vpl_count"));
     int within = 0, total = 0, boundViolations = 0;
@@ -39,16 +40,25 @@ TEST(LightcutsVsVPL, CornellBoxPixelsWithinTheirErrorBoundOfBruteForce) {
             within += rel <= 0.02f;
             ++total;
         }
-    RecordProperty("share_within_2_percent", std::to_string(double(within) / total));
-    RecordProperty("mean_relative_error", std::to_string(relSum / total));
-    RecordProperty("worst_relative_error", std::to_string(worst));
-    EXPECT_EQ(boundViolations, 0);
-    EXPECT_LT(relSum / total, 0.02) << "share within 2%: " << double(within) / total << ", worst " << worst;
+    ::testing::Test::RecordProperty("share_within_2_percent", std::to_string(double(within) / total));
+    ::testing::Test::RecordProperty("mean_relative_error", std::to_string(relSum / total));
+    ::testing::Test::RecordProperty("worst_relative_error", std::to_string(worst));
+    EXPECT_EQ(boundViolations, 0) << file;
+    EXPECT_LT(relSum / total, 0.02) << file << ": share within 2%: " << double(within) / total << ", worst "
+                                    << worst;
     // Sublinear: far fewer shadow rays than brute force.
-    EXPECT_LT(lc.stats.number("shadow_rays") * 5, ref.stats.number("shadow_rays"));
-    EXPECT_LE(lc.stats.number("mean_cut_size"), 1000);
+    EXPECT_LT(lc.stats.number("shadow_rays") * 5, ref.stats.number("shadow_rays")) << file;
+    EXPECT_LE(lc.stats.number("mean_cut_size"), 1000) << file;
     // The AOV channels are there.
-    EXPECT_EQ(lc.image.channels(), 6);
+    EXPECT_EQ(lc.image.channels(), 6) << file;
+}
+
+TEST(LightcutsVsVPL, CornellBoxPixelsWithinTheirErrorBoundOfBruteForce) {
+    expectWithinBoundsOfBruteForce("scenes/cornell-box/scene-v4.pbrt", 40);
+}
+
+TEST(LightcutsVsVPL, CoatedConductorPixelsWithinTheirErrorBoundOfBruteForce) {
+    expectWithinBoundsOfBruteForce("scenes/killeroos/killeroo-coated-gold.pbrt", 48);
 }
 
 // An emitter made of many triangles must not blow the VPL budget (each VPL then picks its triangle by power),
