@@ -195,6 +195,49 @@ double reflectionBound(const MaterialLobes::Microfacet& m, const V3d& wo, const 
     return m.scale * ggxDBound(m, nr) * smithGBound(m, wo, woFloat, cosUp) / (4 * wo.z);
 }
 
+// The lobe under a coat of relative IOR eta > 1 (Microfacet::coatEta). Inside directions are
+// R(w) = (w_x / eta, w_y / eta, sqrt(1 - (1 - w_z^2) / eta^2)), with cos theta' >= cos theta, so
+// f cos_i <= f_lobe(R(wo), R(wi)) cos_i': the lobe's reflection bound over R(S), S the upper part of the set.
+// R shrinks polar angles (d theta' / d theta = cos theta / (eta cos theta') <= 1 for eta >= 1) and azimuthal
+// circles (sin theta' / sin theta = 1 / eta), so it is 1-Lipschitz on the upper hemisphere, which holds the
+// minor arc between any two of its points: a cone of half-angle beta around an upper axis a maps into the cone
+// of half-angle beta around R(a). Every R(w) also has z >= sqrt(1 - 1 / eta^2).
+double coatedReflectionBound(const MaterialLobes::Microfacet& m, const V3d& wo, const DirSet& s, double cosUp,
+                             const Box3d& unitUp) {
+    if (!(cosUp > 0)) return 0;
+    double eta = m.coatEta;
+    auto refractUp = [eta](const V3d& w) {
+        return V3d(w.x / eta, w.y / eta, std::sqrt(std::max(0.0, 1 - (1 - w.z * w.z) / (eta * eta))));
+    };
+    double zMinIn = std::sqrt(1 - 1 / (eta * eta));
+    // A cone around the middle of the set's upper directions; the whole inside hemisphere when that middle
+    // is not above the surface.
+    V3d mid = 0.5 * (unitUp.lo + unitUp.hi);
+    DirectionCone inside{Vec3(0, 0, 1), float(zMinIn)};
+    if (mid.z > 0) {
+        V3d a = normalize(mid);
+        double cosBeta = clampd(-s.maxCos(-a), -1, 1);  // the smallest cos(a, w) over the set
+        V3d ra = normalize(refractUp(a));
+        if (cosBeta > -1) {
+            // Rounded outward: the cone is used in float and its half-angle widened by ~1e-6 rad.
+            inside = {Vec3(float(ra.x), float(ra.y), float(ra.z)), float(std::max(-1.0, cosBeta - 1e-6))};
+        } else {
+            inside = {Vec3(0, 0, 1), -1.f};
+        }
+    }
+    DirSet in = DirSet::cone(inside);
+    double cosUpIn = std::min(1.0, in.maxCosAxis(2, 1));
+    if (!(cosUpIn > 0)) return 0;
+    Box3d unitIn = in.unitBox(cosUpIn, 1);
+    unitIn.lo.z = std::max(unitIn.lo.z, zMinIn * (1 - 1e-9));
+    if (unitIn.empty()) return 0;
+    V3d woIn = refractUp(wo);
+    Vec3 woInFloat(float(woIn.x), float(woIn.y), float(woIn.z));
+    MaterialLobes::Microfacet lobe = m;
+    lobe.coatEta = 0;
+    return reflectionBound(lobe, woIn, woInFloat, in, cosUpIn, unitIn);
+}
+
 double transmissionBound(const MaterialLobes::Microfacet& m, double etap, const V3d& wo, const Vec3& woFloat,
                          const DirSet& s, double cosDown, Box3d unitDown) {
     if (!(cosDown > 0)) return 0;
@@ -265,6 +308,8 @@ float boundImpl(const MaterialLobes& lobes, const Vec3& woLocal, DirSet s) {
             if (m.transmission) {
                 // eta is already relative to wo's side, so the mirroring leaves it unchanged.
                 total += transmissionBound(m, m.eta, wo, woLocal, s, cosDown, unitDown);
+            } else if (m.coatEta > 1) {
+                total += coatedReflectionBound(m, wo, s, cosUp, unitUp);
             } else {
                 total += reflectionBound(m, wo, woLocal, s, cosUp, unitUp);
             }
@@ -282,7 +327,8 @@ void MaterialLobes::addMicrofacet(const Microfacet& m) {
     }
     for (int i = 0; i < microfacetCount; ++i) {
         Microfacet& o = microfacet[i];
-        if (o.transmission != m.transmission || (m.transmission && o.eta != m.eta)) continue;
+        if (o.transmission != m.transmission || (m.transmission && o.eta != m.eta) || o.coatEta != m.coatEta)
+            continue;
         // One isotropic lobe with alpha' <= every alpha dominates both: D_(ax,ay) <= amax^4 / (ax ay a'^2)
         // D_iso(a') (the anisotropic majorant, then D_a <= (a / a')^2 D_a' for a' <= a, as D_a = a^2 / (pi
         // (a^2 c^2 + s^2)^2)), and Lambda only shrinks with alpha, so G grows: the bound stays an upper bound.

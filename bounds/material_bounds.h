@@ -27,6 +27,10 @@ struct MaterialLobes {
         // wo the lobes are described for (DielectricBxDF: eta for wo above, 1 / eta for wo below). eta == 1
         // (which the host treats as a delta pass-through) gives +inf.
         float eta = 1;
+        // Reflection only, > 1: the lobe lies under a coat of this relative IOR that refracts wo and wi through
+        // the macro normal (a coated metal's base): f is the lobe at the inside directions refract(wo),
+        // refract(wi), and `scale` includes everything else (transmittances, the coat's 1 / eta^2).
+        float coatEta = 0;
     };
     static constexpr int kMaxMicrofacet = 4;
     Microfacet microfacet[kMaxMicrofacet];

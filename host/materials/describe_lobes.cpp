@@ -48,20 +48,12 @@ void CoatedDiffuseBxDF::describeLobes(const Vec3& wo, MaterialLobes* lobes) cons
     if (coat_.hasReflection() && !coat_.smooth()) lobes->addMicrofacet(microfacetLobe(coat_.distrib(), 1.f));
 }
 
-// Largest value of the GGX distribution: D = 1 / (pi ax ay (cos^2 + sin^2 k)^2) with
-// k = cos^2 phi / ax^2 + sin^2 phi / ay^2 >= 1 / max(ax, ay)^2, largest at the pole when k >= 1.
-static double maxGGX(const TrowbridgeReitz& d) {
-    double ax = d.alphaX(), ay = d.alphaY(), kMin = 1 / sqr(std::max(ax, ay));
-    return 1 / (kPi * ax * ay * sqr(std::min(1.0, kMin)));
-}
-
 // The base lobe lives in refracted directions, so it is not a microfacet lobe of the outside directions (so
-// described, it was measured to under-bound: a rough coat over a smooth metal). Each term is bounded by a
-// constant in wi instead, given to the bounds as a Lambertian lobe of reflectance pi C (f |cos| <= C cos):
-// - base: Fc, G, A, 1 - rho <= 1 and D <= maxGGX, and the inside cosine of any outside direction is at least
-//   sqrt(1 - 1/eta^2) (Snell), so f_base <= (1 - rho(wo)) A(wo') maxGGX / (4 wo'_z sqrt(1 - 1/eta^2) eta^2);
-// - trap: h <= 1 (a product of fractions), so f_trap <= (e / H) h(wo).
-// A coat of eta <= 1 leaves inside cosines unbounded below: no description (refined to leaves).
+// described, it was measured to under-bound: a rough coat over a smooth metal). It is described as the metal's
+// lobe under the coat (Microfacet::coatEta: the bounds refract the directions first). The trapped light is a
+// constant in wi, given as a Lambertian lobe of reflectance pi C (f |cos| <= C cos): h <= 1 (a product of
+// fractions), so f_trap <= (e / H) h(wo). A coat of eta <= 1 leaves inside cosines unbounded below: no
+// description (refined to leaves).
 void CoatedConductorBxDF::describeLobes(const Vec3& wo, MaterialLobes* lobes) const {
     Vec3 w = wo.z < 0 ? -wo : wo;  // two-sided: the lower side mirrors the upper one
     if (w.z == 0) return;           // f is 0 for grazing wo
@@ -70,16 +62,17 @@ void CoatedConductorBxDF::describeLobes(const Vec3& wo, MaterialLobes* lobes) co
         lobes->otherMax = kInfinity;
         return;
     }
-    double c = 0;
     Vec3 woIn;
     if (!base_.effectivelySmooth() && coat_.toInside(w, &woIn) && woIn.z > 0) {
-        double cosMinIn = std::sqrt(1 - 1 / (eta * eta));
+        // The metal's lobe at the inside directions (MaterialLobes::Microfacet::coatEta), times what the coat
+        // lets through: Fc, A(wi'), 1 - rho(wi) <= 1. 1e-3 covers the host's float evaluation of f.
         double through = (1 - coat_.albedo(w)) * attenuation(woIn.z).maxComponent();
-        c += through * maxGGX(base_) / (4 * double(woIn.z) * cosMinIn * eta * eta);
+        MaterialLobes::Microfacet base = microfacetLobe(base_, float(through / (eta * eta) * (1 + 1e-3)));
+        base.coatEta = float(eta);
+        lobes->addMicrofacet(base);
     }
-    if (hasTrap_) c += (trapScale_ * h(w)).maxComponent();
     // 1e-3 covers the host's float evaluation of f.
-    lobes->diffuseReflectance += float(kPi * c * (1 + 1e-3));
+    if (hasTrap_) lobes->diffuseReflectance += float(kPi * (trapScale_ * h(w)).maxComponent() * (1 + 1e-3));
     if (coat_.hasReflection() && !coat_.smooth()) lobes->addMicrofacet(microfacetLobe(coat_.distrib(), 1.f));
 }
 
