@@ -210,20 +210,17 @@ double coatedReflectionBound(const MaterialLobes::Microfacet& m, const V3d& wo, 
         return V3d(w.x / eta, w.y / eta, std::sqrt(std::max(0.0, 1 - (1 - w.z * w.z) / (eta * eta))));
     };
     double zMinIn = std::sqrt(1 - 1 / (eta * eta));
-    // A cone around the middle of the set's upper directions; the whole inside hemisphere when that middle
-    // is not above the surface.
+    // A cone around the middle of the set's upper directions; when that middle is not above the surface (or
+    // the set reaches its opposite), the cone of every inside direction.
     V3d mid = 0.5 * (unitUp.lo + unitUp.hi);
-    DirectionCone inside{Vec3(0, 0, 1), float(zMinIn)};
+    DirectionCone inside{Vec3(0, 0, 1), roundDown(zMinIn)};
     if (mid.z > 0) {
         V3d a = normalize(mid);
         double cosBeta = clampd(-s.maxCos(-a), -1, 1);  // the smallest cos(a, w) over the set
         V3d ra = normalize(refractUp(a));
-        if (cosBeta > -1) {
-            // Rounded outward: the cone is used in float and its half-angle widened by ~1e-6 rad.
+        // Rounded outward: the cone is used in float and its half-angle widened by ~1e-6 rad.
+        if (cosBeta > -1)
             inside = {Vec3(float(ra.x), float(ra.y), float(ra.z)), float(std::max(-1.0, cosBeta - 1e-6))};
-        } else {
-            inside = {Vec3(0, 0, 1), -1.f};
-        }
     }
     DirSet in = DirSet::cone(inside);
     double cosUpIn = std::min(1.0, in.maxCosAxis(2, 1));
