@@ -117,7 +117,7 @@ class RecordingTarget : public NullParserTarget {
   public:
     ParsedParameterVector params;
     void shape(const std::string&, ParsedParameterVector ps, FileLoc loc) override {
-        seen(loc);
+        directive(loc);
         params = std::move(ps);
     }
 };
@@ -187,21 +187,21 @@ void exerciseDictionary(ParsedParameterVector params, const FileLoc& loc, const 
 class ExercisingTarget : public NullParserTarget {
   public:
     void colorSpace(const std::string& name, FileLoc loc) override {
-        seen(loc);
+        directive(loc);
         if (!setColorSpace(name)) broken(loc, "the parser passed an unknown color space '" + name + "'");
     }
     void attributeBegin(FileLoc loc) override {
-        seen(loc);
+        directive(loc);
         stack_.push_back(defaults_);
     }
     void attributeEnd(FileLoc loc) override {
-        seen(loc);
+        directive(loc);
         if (stack_.empty()) return;
         defaults_ = std::move(stack_.back());
         stack_.pop_back();
     }
     void attribute(const std::string& target, ParsedParameterVector params, FileLoc loc) override {
-        seen(loc);
+        directive(loc);
         for (const ParsedParameter& p : params)
             if (!p.isDefault) broken(p.loc, "an Attribute parameter arrived without isDefault");
         ParsedParameterVector& d = defaults_[target];
@@ -245,7 +245,7 @@ class ExercisingTarget : public NullParserTarget {
 
   private:
     void run(ParsedParameterVector ps, const FileLoc& loc, const char* attributeTarget = nullptr) {
-        seen(loc);
+        directive(loc);
         const ParsedParameterVector* defaults = nullptr;
         if (attributeTarget) {
             auto it = defaults_.find(attributeTarget);

@@ -52,7 +52,7 @@ class InputScan : public NullParserTarget {
 
   private:
     void scanAll(const ParsedParameterVector& ps, const FileLoc& loc) {
-        seen(loc);
+        directive(loc);
         scan(ps);
     }
     void scan(const ParsedParameterVector& ps) {

@@ -61,6 +61,61 @@ class ParserTarget {
     virtual void endOfFiles() = 0;
 };
 
+// A ParserTarget that sends every directive to one hook, `directive(loc)`: for targets that treat all directives
+// alike (the --integrator spec rejects them, the fuzz harnesses count them) and override only a few.
+class UniformParserTarget : public ParserTarget {
+  public:
+    void option(const std::string&, const std::string&, FileLoc loc) override { directive(loc); }
+    void colorSpace(const std::string&, FileLoc loc) override { directive(loc); }
+    void identity(FileLoc loc) override { directive(loc); }
+    void translate(float, float, float, FileLoc loc) override { directive(loc); }
+    void scale(float, float, float, FileLoc loc) override { directive(loc); }
+    void rotate(float, float, float, float, FileLoc loc) override { directive(loc); }
+    void lookAt(float, float, float, float, float, float, float, float, float, FileLoc loc) override {
+        directive(loc);
+    }
+    void concatTransform(const std::array<float, 16>&, FileLoc loc) override { directive(loc); }
+    void transform(const std::array<float, 16>&, FileLoc loc) override { directive(loc); }
+    void coordinateSystem(const std::string&, FileLoc loc) override { directive(loc); }
+    void coordSysTransform(const std::string&, FileLoc loc) override { directive(loc); }
+    void activeTransformAll(FileLoc loc) override { directive(loc); }
+    void activeTransformEndTime(FileLoc loc) override { directive(loc); }
+    void activeTransformStartTime(FileLoc loc) override { directive(loc); }
+    void transformTimes(float, float, FileLoc loc) override { directive(loc); }
+    void transformBegin(FileLoc loc) override { directive(loc); }
+    void transformEnd(FileLoc loc) override { directive(loc); }
+    void reverseOrientation(FileLoc loc) override { directive(loc); }
+    void camera(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void sampler(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void film(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void pixelFilter(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void integrator(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void accelerator(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void makeNamedMedium(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void mediumInterface(const std::string&, const std::string&, FileLoc loc) override { directive(loc); }
+    void worldBegin(FileLoc loc) override { directive(loc); }
+    void attributeBegin(FileLoc loc) override { directive(loc); }
+    void attributeEnd(FileLoc loc) override { directive(loc); }
+    void attribute(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void texture(const std::string&, const std::string&, const std::string&, ParsedParameterVector,
+                 FileLoc loc) override {
+        directive(loc);
+    }
+    void material(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void makeNamedMaterial(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void namedMaterial(const std::string&, FileLoc loc) override { directive(loc); }
+    void lightSource(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void areaLightSource(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void shape(const std::string&, ParsedParameterVector, FileLoc loc) override { directive(loc); }
+    void objectBegin(const std::string&, FileLoc loc) override { directive(loc); }
+    void objectEnd(FileLoc loc) override { directive(loc); }
+    void objectInstance(const std::string&, FileLoc loc) override { directive(loc); }
+    void endOfFiles() override {}
+
+  protected:
+    virtual void directive(const FileLoc& loc) = 0;
+};
+
 // Parses a scene file (plain or .gz); Include/Import paths resolve against the including file's folder.
 // Throws SceneError with file:line:column for every syntax error, unknown directive or bad parameter type.
 // Conventions of what reaches the target:

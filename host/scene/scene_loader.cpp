@@ -488,57 +488,18 @@ std::unique_ptr<Scene> loadSceneFromString(const std::string& text, const SceneO
 
 namespace {
 // Collects the single Integrator directive of a --integrator spec; anything else is an error.
-class IntegratorSpecTarget : public ParserTarget {
+class IntegratorSpecTarget : public UniformParserTarget {
   public:
     std::optional<SceneEntity> entity;
-    [[noreturn]] void reject(const FileLoc& loc) {
-        errorAt(loc, "--integrator takes one integrator name with its parameters only");
-    }
     void integrator(const std::string& name, ParsedParameterVector params, FileLoc loc) override {
-        if (entity) reject(loc);
+        if (entity) directive(loc);
         entity = SceneEntity{name, ParameterDictionary(std::move(params), loc), loc};
     }
-    void option(const std::string&, const std::string&, FileLoc l) override { reject(l); }
-    void colorSpace(const std::string&, FileLoc l) override { reject(l); }
-    void identity(FileLoc l) override { reject(l); }
-    void translate(float, float, float, FileLoc l) override { reject(l); }
-    void scale(float, float, float, FileLoc l) override { reject(l); }
-    void rotate(float, float, float, float, FileLoc l) override { reject(l); }
-    void lookAt(float, float, float, float, float, float, float, float, float, FileLoc l) override { reject(l); }
-    void concatTransform(const std::array<float, 16>&, FileLoc l) override { reject(l); }
-    void transform(const std::array<float, 16>&, FileLoc l) override { reject(l); }
-    void coordinateSystem(const std::string&, FileLoc l) override { reject(l); }
-    void coordSysTransform(const std::string&, FileLoc l) override { reject(l); }
-    void activeTransformAll(FileLoc l) override { reject(l); }
-    void activeTransformEndTime(FileLoc l) override { reject(l); }
-    void activeTransformStartTime(FileLoc l) override { reject(l); }
-    void transformTimes(float, float, FileLoc l) override { reject(l); }
-    void transformBegin(FileLoc l) override { reject(l); }
-    void transformEnd(FileLoc l) override { reject(l); }
-    void reverseOrientation(FileLoc l) override { reject(l); }
-    void camera(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void sampler(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void film(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void pixelFilter(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void accelerator(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void makeNamedMedium(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void mediumInterface(const std::string&, const std::string&, FileLoc l) override { reject(l); }
-    void worldBegin(FileLoc l) override { reject(l); }
-    void attributeBegin(FileLoc l) override { reject(l); }
-    void attributeEnd(FileLoc l) override { reject(l); }
-    void attribute(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void texture(const std::string&, const std::string&, const std::string&, ParsedParameterVector,
-                 FileLoc l) override { reject(l); }
-    void material(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void makeNamedMaterial(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void namedMaterial(const std::string&, FileLoc l) override { reject(l); }
-    void lightSource(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void areaLightSource(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void shape(const std::string&, ParsedParameterVector, FileLoc l) override { reject(l); }
-    void objectBegin(const std::string&, FileLoc l) override { reject(l); }
-    void objectEnd(FileLoc l) override { reject(l); }
-    void objectInstance(const std::string&, FileLoc l) override { reject(l); }
-    void endOfFiles() override {}
+
+  protected:
+    [[noreturn]] void directive(const FileLoc& loc) override {
+        errorAt(loc, "--integrator takes one integrator name with its parameters only");
+    }
 };
 }  // namespace
 
