@@ -64,11 +64,16 @@ struct SurfaceInteraction {
     }
     Ray spawnRay(const Vec3& d) const {
         Ray r;
-        r.o = offsetRayOrigin(p, ng, d);
-        r.d = d;
-        r.time = time;
-        r.medium = mediumToward(d);
+        spawnRay(d, &r);
         return r;
+    }
+    // The same, written field by field into *r (a hot loop reusing its ray: copying a returned temporary into
+    // it stalls on store forwarding).
+    void spawnRay(const Vec3& d, Ray* r) const {
+        r->o = offsetRayOrigin(p, ng, d);
+        r->d = d;
+        r->time = time;
+        r->medium = mediumToward(d);
     }
     // Ray toward p2 whose d is p2 - o, so that t in (0, 1 - shadow epsilon) spans the segment.
     Ray spawnRayTo(const Point3& p2) const {

@@ -212,12 +212,7 @@ RGB PathTracer::liWith(const Ray& cameraRay, SamplerT& sampler, ThreadState& ts)
         prevCtx.p = si.p;
         prevCtx.n = si.ng;
         prevCtx.time = si.time;
-        // si.spawnRay(bs->wi), written field by field into ray (a returned temporary's copy stalls on
-        // store forwarding).
-        ray.o = offsetRayOrigin(si.p, si.ng, bs->wi);
-        ray.d = bs->wi;
-        ray.time = si.time;
-        ray.medium = si.mediumToward(bs->wi);
+        si.spawnRay(bs->wi, &ray);
 
         if (beta.isBlack() || !beta.isFinite()) break;
         // Russian roulette (pbrt-v4 13.4.3), on throughput with the radiance scaling of refraction removed.
