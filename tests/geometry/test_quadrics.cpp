@@ -140,6 +140,7 @@ TEST(Sphere, ConeSamplingFromOutside) {
         EXPECT_NEAR(ss->pdf, expectedPdf, 1e-4f * expectedPdf);
         EXPECT_NEAR(distance(ss->p, c), r, 1e-5f);
         EXPECT_NEAR(s->pdfFrom(0, ref, ss->p, ss->n), ss->pdf, 1e-4f * ss->pdf);
+        EXPECT_LT(length(ss->wi - normalize(ss->p - ref)), 1e-5f);  // sampleFrom sets wi
         // The sample is the first point the direction meets: visible from ref.
         Vec3 w = normalize(ss->p - ref);
         float t;
@@ -176,6 +177,7 @@ TEST(Sphere, SolidAngleFromAreaSamplingMatchesAnalytic) {
         auto ss = s->sampleFrom(0, {0.2f, 0.1f, -0.3f}, {rng2.uniform(), rng2.uniform()});
         ASSERT_TRUE(ss.has_value());
         EXPECT_NEAR(s->pdfFrom(0, {0.2f, 0.1f, -0.3f}, ss->p, ss->n), ss->pdf, 1e-3f * ss->pdf);
+        EXPECT_LT(length(ss->wi - normalize(ss->p - Point3(0.2f, 0.1f, -0.3f))), 1e-5f);  // sampleFrom sets wi
     }
 }
 
@@ -247,6 +249,7 @@ TEST(Disk, SolidAngleOnAxis) {
         auto ss = disk->sampleFrom(0, ref, {rng.uniform(), rng.uniform()});
         ASSERT_TRUE(ss.has_value());
         EXPECT_NEAR(disk->pdfFrom(0, ref, ss->p, ss->n), ss->pdf, 1e-4f * ss->pdf);
+        EXPECT_LT(length(ss->wi - normalize(ss->p - ref)), 1e-5f);  // sampleFrom sets wi
         sum += 1 / ss->pdf;
     }
     EXPECT_NEAR(sum / n, expected, 5e-3 * expected);

@@ -160,6 +160,7 @@ TEST(TriangleMesh, SolidAnglePdfMatchesAndIntegrates) {
         ASSERT_TRUE(ss.has_value());
         float pdf = mesh->pdfFrom(0, ref, ss->p, ss->n);
         EXPECT_NEAR(pdf, ss->pdf, 1e-4f * ss->pdf);
+        EXPECT_LT(length(ss->wi - normalize(ss->p - ref)), 1e-5f);  // sampleFrom sets wi
         sumInvPdf += 1.0 / ss->pdf;
     }
     double expected = triangleSolidAngle(d.P[0] - ref, d.P[1] - ref, d.P[2] - ref);
