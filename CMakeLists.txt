@@ -25,6 +25,10 @@ find_package(ZLIB REQUIRED)
 # OpenImageIO's CMake config names a missing /usr/include/opencv4 on Debian 12: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+# OpenVDB ships its find module (and its FindTBB, FindBlosc...) in its own folder; NanoVDB is header-only.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB /usr/lib/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+find_path(NANOVDB_INCLUDE_DIR nanovdb/NanoVDB.h REQUIRED)
 
 # Flags shared by every project target (kept off third-party code).
 add_library(lc_options INTERFACE)

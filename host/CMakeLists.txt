@@ -11,5 +11,11 @@ add_subdirectory(shapes)     # lc_geometry: shapes and Embree scene geometry (ac
 add_subdirectory(lights)     # lc_lights: point, spot, distant, infinite, diffuse area
 add_subdirectory(render)     # lc_render: scene builder, cameras, samplers, film, media, integrators, CLI
 
+# lc_grid: density grids from OpenVDB (.vdb) and NanoVDB (.nvdb) files, for the grid media to come; lcrender links
+# it once a medium uses it (OpenVDB is a large shared library to load at startup).
+add_library(lc_grid STATIC media/density_grid.cpp)
+target_link_libraries(lc_grid PUBLIC lc_core PRIVATE OpenVDB::openvdb)
+target_include_directories(lc_grid SYSTEM PRIVATE ${NANOVDB_INCLUDE_DIR})
+
 add_executable(lcrender app/lcrender.cpp)
 target_link_libraries(lcrender PRIVATE lc_render)

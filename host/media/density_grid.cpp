@@ -1,0 +1,162 @@
+#include "host/media/density_grid.h"
+
+#include <openvdb/openvdb.h>
+
+#include <nanovdb/util/IO.h>
+#include <nanovdb/util/OpenToNanoVDB.h>
+#include <nanovdb/util/SampleFromVoxels.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <vector>
+
+namespace lc {
+
+struct DensityGrid::Impl {
+    nanovdb::GridHandle<nanovdb::HostBuffer> handle;
+    const nanovdb::FloatGrid* grid = nullptr;
+    std::string name;
+    float maxValue = 0, background = 0;
+    Bounds3 bounds;
+};
+
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string describe(const std::string& filename, const std::string& gridName) {
+    return "\"" + filename + "\"" + (gridName.empty() ? "" : " grid \"" + gridName + "\"");
+}
+
+// The grid to read among a file's grid names: gridName if given, else the only grid, else "density" (the name
+// pbrt-v4's nanovdb medium reads by default).
+std::string chooseGrid(const std::vector<std::string>& names, const std::string& filename,
+                       const std::string& gridName, const FileLoc& loc) {
+    auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+    if (names.empty()) errorAt(loc, "\"" + filename + "\" holds no grid");
+    if (!gridName.empty()) {
+        if (!has(gridName)) errorAt(loc, "\"" + filename + "\" has no grid \"" + gridName + "\" (it has " + list + ")");
+        return gridName;
+    }
+    if (names.size() == 1) return names[0];
+    if (has("density")) return "density";
+    errorAt(loc, "\"" + filename + "\" holds several grids (" + list + ") and none is \"density\": name one");
+}
+
+// OpenVDB file: the chosen float grid, converted to NanoVDB with its min/max statistics.
+nanovdb::GridHandle<nanovdb::HostBuffer> readOpenVDB(const std::string& filename, const std::string& gridName,
+                                                      const FileLoc& loc) {
+    static std::once_flag once;
+    std::call_once(once, [] { openvdb::initialize(); });
+    openvdb::io::File file(filename);
+    file.open();  // throws openvdb::IoError on a missing or corrupt file
+    std::vector<std::string> names;
+    for (openvdb::io::File::NameIterator it = file.beginName(); it != file.endName(); ++it)
+        names.push_back(it.gridName());
+    openvdb::GridBase::Ptr base = file.readGrid(chooseGrid(names, filename, gridName, loc));
+    file.close();
+    openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
+    if (!grid)
+        errorAt(loc, describe(filename, base->getName()) + " is a " + base->valueType() +
+                         " grid; a density grid must hold floats");
+    return nanovdb::openToNanoVDB(*grid);
+}
+
+// Smallest and largest active value and whether all are finite: the leaves' voxels, and the tiles through the
+// grid's min/max statistics when it carries them.
+void activeRange(const nanovdb::FloatGrid& grid, float* lo, float* hi, bool* finite) {
+    *lo = kInfinity;
+    *hi = -kInfinity;
+    *finite = true;
+    const auto& tree = grid.tree();
+    const auto* leaves = tree.getFirstNode<0>();
+    for (uint32_t l = 0; l < tree.nodeCount(0); ++l)
+        for (uint32_t i = 0; i < 512; ++i) {
+            if (!leaves[l].isActive(i)) continue;
+            float v = leaves[l].getValue(i);
+            if (!std::isfinite(v)) *finite = false;
+            *lo = std::min(*lo, v);
+            *hi = std::max(*hi, v);
+        }
+    if (grid.hasMinMax() && grid.activeVoxelCount() > 0) {
+        float mn = tree.root().minimum(), mx = tree.root().maximum();
+        if (!std::isfinite(mn) || !std::isfinite(mx)) *finite = false;
+        *lo = std::min(*lo, mn);
+        *hi = std::max(*hi, mx);
+    }
+}
+
+}  // namespace
+
+DensityGrid::DensityGrid(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+DensityGrid::DensityGrid(DensityGrid&&) noexcept = default;
+DensityGrid& DensityGrid::operator=(DensityGrid&&) noexcept = default;
+DensityGrid::~DensityGrid() = default;
+
+DensityGrid DensityGrid::load(const std::string& filename, const std::string& gridName, const FileLoc& loc) {
+    if (!std::ifstream(filename)) errorAt(loc, "cannot open density grid file \"" + filename + "\"");
+    auto impl = std::make_unique<Impl>();
+    try {
+        if (endsWith(filename, ".vdb")) {
+            impl->handle = readOpenVDB(filename, gridName, loc);
+        } else if (endsWith(filename, ".nvdb")) {
+            std::vector<std::string> names;
+            for (const auto& m : nanovdb::io::readGridMetaData(filename)) names.push_back(m.gridName);
+            impl->handle = nanovdb::io::readGrid(filename, chooseGrid(names, filename, gridName, loc));
+        } else {
+            errorAt(loc, "density grid file \"" + filename + "\": expected a .vdb (OpenVDB) or .nvdb (NanoVDB) file");
+        }
+    } catch (const SceneError&) {
+        throw;
+    } catch (const std::exception& e) {
+        errorAt(loc, "cannot read density grid " + describe(filename, gridName) + ": " + e.what());
+    }
+    impl->grid = impl->handle.grid<float>();
+    if (!impl->grid) errorAt(loc, describe(filename, gridName) + " is not a float grid");
+    impl->name = impl->grid->gridName();
+    float lo, hi;
+    bool finite;
+    activeRange(*impl->grid, &lo, &hi, &finite);
+    float background = impl->grid->tree().background();
+    if (!finite || !std::isfinite(background))
+        errorAt(loc, describe(filename, impl->name) + " holds NaN or infinite densities");
+    if (lo < 0 || background < 0)
+        errorAt(loc, describe(filename, impl->name) + " holds negative densities (smallest " +
+                         std::to_string(std::min(lo, background)) + ")");
+    impl->background = background;
+    impl->maxValue = impl->grid->activeVoxelCount() > 0 ? std::max(hi, background) : background;
+    // Trilinear interpolation reaches one voxel beyond the active voxels' centres (toward the background):
+    // the bounds are the index box grown by one voxel, mapped to world space corner by corner.
+    if (impl->grid->activeVoxelCount() > 0) {
+        const auto& ib = impl->grid->indexBBox();
+        for (int c = 0; c < 8; ++c) {
+            nanovdb::Vec3f corner(float(c & 1 ? ib.max()[0] + 1 : ib.min()[0] - 1),
+                                  float(c & 2 ? ib.max()[1] + 1 : ib.min()[1] - 1),
+                                  float(c & 4 ? ib.max()[2] + 1 : ib.min()[2] - 1));
+            nanovdb::Vec3f w = impl->grid->indexToWorldF(corner);
+            impl->bounds.expand(Point3(w[0], w[1], w[2]));
+        }
+    }
+    return DensityGrid(std::move(impl));
+}
+
+const std::string& DensityGrid::name() const { return impl_->name; }
+
+float DensityGrid::density(const Point3& p) const {
+    if (!impl_->bounds.inside(p)) return impl_->background;
+    nanovdb::Vec3f index = impl_->grid->worldToIndexF(nanovdb::Vec3f(p.x, p.y, p.z));
+    auto accessor = impl_->grid->getAccessor();
+    return nanovdb::createSampler<1>(accessor)(index);
+}
+
+Bounds3 DensityGrid::worldBounds() const { return impl_->bounds; }
+float DensityGrid::maxDensity() const { return impl_->maxValue; }
+size_t DensityGrid::activeVoxels() const { return size_t(impl_->grid->activeVoxelCount()); }
+
+}  // namespace lc

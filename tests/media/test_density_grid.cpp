@@ -1,0 +1,181 @@
+// DensityGrid (host/media/density_grid.h): OpenVDB and NanoVDB files written here with known values, read back
+// and sampled; every bad input gives a SceneError that names the file (and the grid) at the caller's location.
+#include <gtest/gtest.h>
+
+#include <openvdb/openvdb.h>
+
+#include <nanovdb/util/IO.h>
+#include <nanovdb/util/OpenToNanoVDB.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "host/media/density_grid.h"
+
+using namespace lc;
+
+namespace {
+
+const FileLoc kLoc{"scene.pbrt", 12, 3};
+
+std::string tempPath(const std::string& name) {
+    auto dir = std::filesystem::temp_directory_path() / "lc_density_grid_test";
+    std::filesystem::create_directories(dir);
+    return (dir / name).string();
+}
+
+// A 4x3x2 block of voxels, value 1 + x + 10 y + 100 z at index (x, y, z), voxel size 0.5, offset (1, 2, 3).
+openvdb::FloatGrid::Ptr rampGrid(const std::string& name) {
+    openvdb::initialize();
+    openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(0.f);
+    g->setName(name);
+    openvdb::math::Transform::Ptr xf = openvdb::math::Transform::createLinearTransform(0.5);
+    xf->postTranslate(openvdb::Vec3d(1, 2, 3));
+    g->setTransform(xf);
+    auto acc = g->getAccessor();
+    for (int z = 0; z < 2; ++z)
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 4; ++x) acc.setValue(openvdb::Coord(x, y, z), 1.f + x + 10.f * y + 100.f * z);
+    return g;
+}
+
+void writeVdb(const std::string& path, openvdb::GridPtrVec grids) {
+    openvdb::io::File f(path);
+    f.write(grids);
+    f.close();
+}
+
+// World position of index (x, y, z) of rampGrid.
+Point3 world(float x, float y, float z) { return Point3(1 + 0.5f * x, 2 + 0.5f * y, 3 + 0.5f * z); }
+
+std::string errorOf(const std::string& file, const std::string& grid) {
+    try {
+        DensityGrid::load(file, grid, kLoc);
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.location().file, kLoc.file);
+        EXPECT_EQ(e.location().line, kLoc.line);
+        return e.message();
+    }
+    return "";
+}
+
+void expectRampValues(const DensityGrid& g) {
+    // Voxel centres give the stored values exactly; midpoints interpolate linearly.
+    EXPECT_FLOAT_EQ(g.density(world(0, 0, 0)), 1.f);
+    EXPECT_FLOAT_EQ(g.density(world(3, 2, 1)), 1.f + 3 + 20 + 100);
+    EXPECT_NEAR(g.density(world(1.5f, 1, 0)), 1.f + 1.5f + 10, 1e-4f);
+    EXPECT_NEAR(g.density(world(2, 0.5f, 0.5f)), 1.f + 2 + 5 + 50, 1e-4f);
+    // Half a voxel beyond the last one: halfway toward the background 0.
+    EXPECT_NEAR(g.density(world(4, 0, 0) - Vec3(0.25f, 0, 0)), 0.5f * (1.f + 3), 1e-4f);
+    // Outside the bounds: the background.
+    EXPECT_EQ(g.density(world(-5, 0, 0)), 0.f);
+    EXPECT_EQ(g.density(world(0, 0, 50)), 0.f);
+    EXPECT_FLOAT_EQ(g.maxDensity(), 124.f);
+    EXPECT_EQ(g.activeVoxels(), 24u);
+    // The bounds hold every point where the interpolation is nonzero: one voxel around the active ones.
+    Bounds3 b = g.worldBounds();
+    EXPECT_TRUE(b.inside(world(-0.99f, -0.99f, -0.99f)));
+    EXPECT_TRUE(b.inside(world(3.99f, 2.99f, 1.99f)));
+    EXPECT_FALSE(b.inside(world(5.1f, 0, 0)));
+    EXPECT_FALSE(b.inside(world(0, -2.1f, 0)));
+}
+
+}  // namespace
+
+TEST(DensityGrid, ReadsAnOpenVDBFloatGridAndInterpolates) {
+    std::string path = tempPath("ramp.vdb");
+    writeVdb(path, {rampGrid("density")});
+    DensityGrid g = DensityGrid::load(path, "density", kLoc);
+    EXPECT_EQ(g.name(), "density");
+    expectRampValues(g);
+}
+
+TEST(DensityGrid, PicksTheNamedGridTheOnlyOneOrDensity) {
+    std::string path = tempPath("two.vdb");
+    openvdb::FloatGrid::Ptr other = openvdb::FloatGrid::create(0.f);
+    other->setName("temperature");
+    other->getAccessor().setValue(openvdb::Coord(0, 0, 0), 7.f);
+    writeVdb(path, {other, rampGrid("density")});
+    EXPECT_EQ(DensityGrid::load(path, "temperature", kLoc).maxDensity(), 7.f);
+    DensityGrid unnamed = DensityGrid::load(path, "", kLoc);  // two grids: "density"
+    EXPECT_EQ(unnamed.name(), "density");
+    EXPECT_EQ(unnamed.maxDensity(), 124.f);
+    std::string e = errorOf(path, "smoke");
+    EXPECT_NE(e.find("no grid \"smoke\""), std::string::npos) << e;
+    EXPECT_NE(e.find("\"density\""), std::string::npos) << e;  // lists what the file has
+    EXPECT_NE(e.find("\"temperature\""), std::string::npos) << e;
+
+    std::string single = tempPath("single.vdb");
+    writeVdb(single, {other});
+    EXPECT_EQ(DensityGrid::load(single, "", kLoc).name(), "temperature");  // the only grid
+    std::string ambiguous = tempPath("ambiguous.vdb");
+    openvdb::FloatGrid::Ptr third = rampGrid("smoke");
+    writeVdb(ambiguous, {other, third});
+    e = errorOf(ambiguous, "");
+    EXPECT_NE(e.find("several grids"), std::string::npos) << e;
+}
+
+TEST(DensityGrid, ReadsANanoVDBFile) {
+    std::string path = tempPath("ramp.nvdb");
+    nanovdb::io::writeGrid(path, nanovdb::openToNanoVDB(*rampGrid("density")));
+    DensityGrid g = DensityGrid::load(path, "density", kLoc);
+    expectRampValues(g);
+    EXPECT_NE(errorOf(path, "smoke").find("smoke"), std::string::npos);
+}
+
+TEST(DensityGrid, EmptyGridHasNoBoundsAndZeroDensity) {
+    std::string path = tempPath("empty.vdb");
+    openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(0.f);
+    g->setName("density");
+    writeVdb(path, {g});
+    DensityGrid d = DensityGrid::load(path, "density", kLoc);
+    EXPECT_TRUE(d.worldBounds().empty());
+    EXPECT_EQ(d.maxDensity(), 0.f);
+    EXPECT_EQ(d.density(Point3(0, 0, 0)), 0.f);
+}
+
+TEST(DensityGrid, BadInputsAreSceneErrorsNamingTheFile) {
+    std::string missing = tempPath("does-not-exist.vdb");
+    std::filesystem::remove(missing);
+    EXPECT_NE(errorOf(missing, "density").find("cannot open density grid file \"" + missing + "\""),
+              std::string::npos);
+
+    std::string wrongExt = tempPath("grid.txt");
+    std::ofstream(wrongExt) << "not a grid";
+    EXPECT_NE(errorOf(wrongExt, "").find(".vdb (OpenVDB) or .nvdb (NanoVDB)"), std::string::npos);
+
+    std::string garbage = tempPath("garbage.vdb");
+    std::ofstream(garbage) << "this is not an OpenVDB file";
+    std::string e = errorOf(garbage, "density");
+    EXPECT_NE(e.find("cannot read density grid \"" + garbage + "\""), std::string::npos) << e;
+
+    std::string garbageNano = tempPath("garbage.nvdb");
+    std::ofstream(garbageNano) << "this is not a NanoVDB file";
+    e = errorOf(garbageNano, "density");
+    EXPECT_NE(e.find(garbageNano), std::string::npos) << e;
+
+    std::string vec = tempPath("vector.vdb");
+    openvdb::Vec3SGrid::Ptr v = openvdb::Vec3SGrid::create();
+    v->setName("velocity");
+    v->getAccessor().setValue(openvdb::Coord(0, 0, 0), openvdb::Vec3s(1, 2, 3));
+    writeVdb(vec, {v});
+    e = errorOf(vec, "velocity");
+    EXPECT_NE(e.find("must hold floats"), std::string::npos) << e;
+
+    std::string negative = tempPath("negative.vdb");
+    openvdb::FloatGrid::Ptr n = rampGrid("density");
+    n->getAccessor().setValue(openvdb::Coord(1, 1, 1), -2.f);
+    writeVdb(negative, {n});
+    e = errorOf(negative, "density");
+    EXPECT_NE(e.find("negative densities"), std::string::npos) << e;
+    EXPECT_NE(e.find(negative), std::string::npos) << e;
+
+    std::string nan = tempPath("nan.vdb");
+    openvdb::FloatGrid::Ptr q = rampGrid("density");
+    q->getAccessor().setValue(openvdb::Coord(2, 0, 0), std::numeric_limits<float>::quiet_NaN());
+    writeVdb(nan, {q});
+    e = errorOf(nan, "density");
+    EXPECT_NE(e.find("NaN or infinite"), std::string::npos) << e;
+}
