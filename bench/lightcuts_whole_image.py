@@ -87,11 +87,11 @@ def report(res):
              f"{res['load_start'][0]:.2f} at the start, {res['load_end'][0]:.2f} at the end.",
              f"- lcrender `{res['lcrender']}`, git {res['git']['commit']} ({res['git']['modified_tracked_files']} "
              f"tracked files modified), `--nthreads {res['nthreads']}`, `--spp 1`.",
-             f"- {res['res']}x{res['res']}, {res['vpls']} VPLs (`maxdepth 5`, `mindist 0.01`, `vplseed 0`), lightcuts `maxcutsize "
-             f"{lb.MAXCUTSIZE}`, `minerror 1e-4`, default tree builder and representatives; lightcuts timings are "
-             f"the fastest of {TIMING_REPEATS} runs, vpl ran once.",
-             f"- Speed-up = vpl time / lightcuts time of the same {res['res'] ** 2:,} pixels: `render_seconds` (with VPL "
-             "generation, tree build and pre-pass), CPU seconds of the process, and shading only.",
+             f"- {res['res']}x{res['res']}, {res['vpls']} VPLs (`maxdepth 5`, `mindist 0.01`, `vplseed 0`), "
+             f"lightcuts `maxcutsize {lb.MAXCUTSIZE}`, `minerror 1e-4`, default tree builder and representatives; "
+             f"lightcuts timings are the fastest of {TIMING_REPEATS} runs, vpl ran once.",
+             f"- Speed-up = vpl time / lightcuts time of the same {res['res'] ** 2:,} pixels: `render_seconds` "
+             "(with VPL generation, tree build and pre-pass), CPU seconds of the process, and shading only.",
              f"- Error per pixel: |L_lc - L_vpl| / max(L_vpl, eps) of luminance, eps = 1e-3 x the mean (as in "
              f"lightcuts.md). Umbra: pixels whose `path` maxdepth-1 render ({DIRECT_SPP} spp) is black: no "
              "direct light reaches them, only VPLs of indirect light.", "",
@@ -106,10 +106,12 @@ def report(res):
                 f"| {key} | {row['maxerror']} | {v['render_seconds']:.1f} / {v['cpu_seconds']:.1f} | "
                 f"{row['render_seconds']:.2f} / {row['cpu_seconds']:.2f} | {row['speedup_render']:.1f}x / "
                 f"{row['speedup_cpu']:.1f}x / {row['speedup_shading']:.1f}x | {pct(a['share_within_2pct'])} | "
-                f"{pct(a['rel_error_mean'])} / {pct(a['rel_error_p99'])} | {100 * a['mean_luminance_rel_diff']:+.2f} % "
-                f"| {row['mean_cut_size']:.0f} | {pct(a['share_at_maxcutsize'])} |")
+                f"{pct(a['rel_error_mean'])} / {pct(a['rel_error_p99'])} | "
+                f"{100 * a['mean_luminance_rel_diff']:+.2f} % | {row['mean_cut_size']:.0f} | "
+                f"{pct(a['share_at_maxcutsize'])} |")
     lines += ["", "## By lighting: pixels without direct light (umbra) and the rest", "",
-              "| scene | maxerror | class | share of pixels | within 2 % | mean error | mean cut | at maxcutsize |",
+              "| scene | maxerror | class | share of pixels | within 2 % | mean error | mean cut "
+              "| at maxcutsize |",
               "|---|---|---|---|---|---|---|---|"]
     for key, r in res["scenes"].items():
         for row in r["lightcuts"]:
@@ -153,7 +155,8 @@ def main():
     res = {"started": started.isoformat(timespec="seconds"),
            "command": " ".join(["python3 bench/lightcuts_whole_image.py"] + sys.argv[1:]),
            "machine": lb.machine_info(), "git": lb.git_info(), "nthreads": args.nthreads,
-           "lcrender": str(args.lcrender), "res": RES, "vpls": VPLS, "load_start": list(os.getloadavg()), "scenes": {}}
+           "lcrender": str(args.lcrender), "res": RES, "vpls": VPLS, "load_start": list(os.getloadavg()),
+           "scenes": {}}
     try:
         for key in SCENE_KEYS:
             res["scenes"][key] = run_scene(tools, runner, key)

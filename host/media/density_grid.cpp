@@ -41,7 +41,8 @@ std::string chooseGrid(const std::vector<std::string>& names, const std::string&
     for (const std::string& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
     if (names.empty()) errorAt(loc, "\"" + filename + "\" holds no grid");
     if (!gridName.empty()) {
-        if (!has(gridName)) errorAt(loc, "\"" + filename + "\" has no grid \"" + gridName + "\" (it has " + list + ")");
+        if (!has(gridName))
+            errorAt(loc, "\"" + filename + "\" has no grid \"" + gridName + "\" (it has " + list + ")");
         return gridName;
     }
     if (names.size() == 1) return names[0];
@@ -110,7 +111,8 @@ DensityGrid DensityGrid::load(const std::string& filename, const std::string& gr
             for (const auto& m : nanovdb::io::readGridMetaData(filename)) names.push_back(m.gridName);
             impl->handle = nanovdb::io::readGrid(filename, chooseGrid(names, filename, gridName, loc));
         } else {
-            errorAt(loc, "density grid file \"" + filename + "\": expected a .vdb (OpenVDB) or .nvdb (NanoVDB) file");
+            errorAt(loc, "density grid file \"" + filename +
+                             "\": expected a .vdb (OpenVDB) or .nvdb (NanoVDB) file");
         }
     } catch (const SceneError&) {
         throw;

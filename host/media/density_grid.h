@@ -14,9 +14,9 @@ namespace lc {
 
 class DensityGrid {
   public:
-    // Reads the float grid `gridName` of `filename` ("": the file's only grid, or its "density" grid). Errors (missing or
-    // unreadable file, no such grid, a grid that is not float, negative or non-finite values) are thrown at
-    // loc and name the file and the grid.
+    // Reads the float grid `gridName` of `filename` ("": the file's only grid, or its "density" grid). Errors
+    // (missing or unreadable file, no such grid, a grid that is not float, negative or non-finite values) are
+    // thrown at loc and name the file and the grid.
     static DensityGrid load(const std::string& filename, const std::string& gridName, const FileLoc& loc);
     DensityGrid(DensityGrid&&) noexcept;
     DensityGrid& operator=(DensityGrid&&) noexcept;
