@@ -42,6 +42,10 @@ if(LC_SANITIZE)
   target_link_options(lc_options INTERFACE -fsanitize=address,undefined)
 endif()
 target_include_directories(lc_options INTERFACE ${PROJECT_SOURCE_DIR})
+# TBB's concurrent_hash_map, which OpenVDB's tree headers instantiate, downcasts a sentinel pointer (value 3) in
+# its iterators: UBSan's alignment check stops on it in every use of an OpenVDB tree. Off for the sources that
+# include those headers (source options come after the target's, so this one wins).
+set(LC_OPENVDB_SANITIZE_FLAGS $<$<BOOL:${LC_SANITIZE}>:-fno-sanitize=alignment>)
 target_compile_definitions(lc_options INTERFACE LC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(bounds)

@@ -16,6 +16,7 @@ add_subdirectory(render)     # lc_render: scene builder, cameras, samplers, film
 add_library(lc_grid STATIC media/density_grid.cpp)
 target_link_libraries(lc_grid PUBLIC lc_core PRIVATE OpenVDB::openvdb)
 target_include_directories(lc_grid SYSTEM PRIVATE ${NANOVDB_INCLUDE_DIR})
+set_source_files_properties(media/density_grid.cpp PROPERTIES COMPILE_OPTIONS "${LC_OPENVDB_SANITIZE_FLAGS}")
 
 add_executable(lcrender app/lcrender.cpp)
 target_link_libraries(lcrender PRIVATE lc_render)
