@@ -179,3 +179,41 @@ TEST(DensityGrid, BadInputsAreSceneErrorsNamingTheFile) {
     e = errorOf(nan, "density");
     EXPECT_NE(e.find("NaN or infinite"), std::string::npos) << e;
 }
+
+// A real file (scenes/volumes/smoke.vdb, from the Cortex project: see scenes/SOURCES.md), read both through
+// DensityGrid (converted to NanoVDB) and directly with OpenVDB: the same voxels and values.
+TEST(DensityGrid, ReadsARealSmokeVolumeAsOpenVDBDoes) {
+    const std::string path = "scenes/volumes/smoke.vdb";
+    DensityGrid g = DensityGrid::load(path, "", kLoc);
+    EXPECT_EQ(g.name(), "density");
+    EXPECT_EQ(g.activeVoxels(), 1049275u);  // as SOURCES.md records
+
+    openvdb::initialize();
+    openvdb::io::File file(path);
+    file.open();
+    openvdb::FloatGrid::Ptr ref = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("density"));
+    file.close();
+    ASSERT_TRUE(ref);
+    float lo = 0, hi = 0;
+    bool first = true;
+    size_t checked = 0, mismatches = 0;
+    const openvdb::math::Transform& xf = ref->transform();
+    Bounds3 b = g.worldBounds();
+    for (auto it = ref->cbeginValueOn(); it; ++it) {
+        float v = *it;
+        lo = first ? v : std::min(lo, v);
+        hi = first ? v : std::max(hi, v);
+        first = false;
+        if (!it.isVoxelValue() || (checked++ % 97) != 0) continue;
+        openvdb::Vec3d w = xf.indexToWorld(it.getCoord());
+        Point3 p(float(w.x()), float(w.y()), float(w.z()));
+        EXPECT_TRUE(b.inside(p));
+        // At a voxel centre the trilinear lookup is the voxel's value (up to the float index transform).
+        if (std::abs(g.density(p) - v) > 1e-4f * std::max(1.f, v)) ++mismatches;
+    }
+    EXPECT_GT(checked, 1000000u);
+    EXPECT_EQ(mismatches, 0u);
+    EXPECT_GT(lo, 0.f);
+    EXPECT_FLOAT_EQ(g.maxDensity(), hi);
+    EXPECT_NEAR(hi, 5.7f, 0.05f);  // SOURCES.md: density 1e-5..5.7
+}
