@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Lightcuts against vpl on the whole 512x512 image of the issue's two target scenes (about 40 minutes).
+"""Lightcuts against vpl on the whole 512x512 image of the issue's two target scenes (about 35 minutes).
 
     python3 bench/lightcuts_whole_image.py [--quick] [--lcrender PATH] [--reuse] [--no-venv]
 

@@ -26,9 +26,9 @@ class DensityGrid {
     // Trilinear interpolation at a point of the grid's world space (voxel centres at integer index coordinates;
     // the grid's background value, normally 0, outside worldBounds()).
     float density(const Point3& pWorld) const;
-    // The world-space bounds of where density() can be nonzero (the active voxels grown by the interpolation's
-    // reach; empty for a grid without active voxels), and the largest value, background included (a majorant
-    // for tracking).
+    // The world-space bounds of where density() can differ from the background (the active voxels grown by the
+    // interpolation's reach; empty for a grid without active voxels), and the largest value, background included
+    // (a majorant for tracking).
     Bounds3 worldBounds() const;
     float maxDensity() const;
     size_t activeVoxels() const;
