@@ -39,15 +39,15 @@ std::string chooseGrid(const std::vector<std::string>& names, const std::string&
     auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
-    if (names.empty()) errorAt(loc, "\"" + filename + "\" holds no grid");
+    if (names.empty()) errorAt(loc, describe(filename, "") + " holds no grid");
     if (!gridName.empty()) {
         if (!has(gridName))
-            errorAt(loc, "\"" + filename + "\" has no grid \"" + gridName + "\" (it has " + list + ")");
+            errorAt(loc, describe(filename, "") + " has no grid \"" + gridName + "\" (it has " + list + ")");
         return gridName;
     }
     if (names.size() == 1) return names[0];
     if (has("density")) return "density";
-    errorAt(loc, "\"" + filename + "\" holds several grids (" + list + ") and none is \"density\": name one");
+    errorAt(loc, describe(filename, "") + " holds several grids (" + list + ") and none is \"density\": name one");
 }
 
 // OpenVDB file: the chosen float grid, converted to NanoVDB with its min/max statistics.

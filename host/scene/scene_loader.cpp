@@ -492,7 +492,7 @@ class IntegratorSpecTarget : public UniformParserTarget {
   public:
     std::optional<SceneEntity> entity;
     void integrator(const std::string& name, ParsedParameterVector params, FileLoc loc) override {
-        if (entity) directive(loc);
+        if (entity) directive(loc);  // a second Integrator is rejected like any other directive
         entity = SceneEntity{name, ParameterDictionary(std::move(params), loc), loc};
     }
 
