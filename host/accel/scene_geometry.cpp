@@ -396,6 +396,29 @@ bool SceneGeometry::intersect(const Ray& ray, float tMax, SurfaceInteraction* si
     return false;
 }
 
+bool SceneGeometry::intersectPrimitive(const Ray& ray, float tMax, PrimitiveHit* hit) const {
+    if (!(tMax > 0)) return false;
+    const Impl& im = *impl_;
+    RTCRayHit rh;
+    if (!im.trace(ray, 0, tMax, im.embreeTime(ray.time), &rh)) return false;
+    hit->geomID = rh.hit.geomID;
+    hit->primID = rh.hit.primID;
+    hit->u = rh.hit.u;
+    hit->v = rh.hit.v;
+    hit->tHit = rh.ray.tfar;
+    return true;
+}
+
+std::vector<SceneGeometry::TopLevelShape> SceneGeometry::topLevelShapes() const {
+    std::vector<TopLevelShape> out(impl_->top.size());
+    for (size_t id = 0; id < impl_->top.size(); ++id)
+        if (impl_->top[id].shape) out[id] = {impl_->top[id].shape.get(), &impl_->top[id].attrs};
+    return out;
+}
+
+bool SceneGeometry::hasInstances() const { return !impl_->instances.empty(); }
+bool SceneGeometry::hasAlpha() const { return impl_->hasAlpha; }
+
 bool SceneGeometry::occluded(const Ray& ray, float tMax) const {
     if (!(tMax > 0)) return false;
     if (impl_->hasAlpha) {

@@ -58,6 +58,23 @@ class SceneGeometry {
     Bounds3 bounds() const;
     size_t primitiveCount() const;
 
+    // For integrators with a faster path for simple scenes (no instances, no motion, no alpha): the closest hit
+    // as Embree reports it, with no interaction built. Not for scenes with alpha masks, whose holes it ignores.
+    struct PrimitiveHit {
+        unsigned geomID, primID;
+        float u, v;  // Embree's barycentrics
+        float tHit;
+    };
+    bool intersectPrimitive(const Ray& ray, float tMax, PrimitiveHit* hit) const;
+    // The top-level shape and attributes of Embree geometry geomID (shape null for unused IDs and instances).
+    struct TopLevelShape {
+        const Shape* shape = nullptr;
+        const PrimitiveAttributes* attrs = nullptr;
+    };
+    std::vector<TopLevelShape> topLevelShapes() const;
+    bool hasInstances() const;  // object instances or animated shapes (which are instances too)
+    bool hasAlpha() const;
+
   private:
     struct Impl;
     std::unique_ptr<Impl> impl_;

@@ -73,6 +73,16 @@ class PerspectiveCamera : public Camera {
     Ray generateRay(const CameraSample& cs) const override {
         Point3 pCamera = cameraFromRaster_.applyPoint(Point3(cs.pFilm.x, cs.pFilm.y, 0));
         Ray r;
+        if (lensRadius_ == 0 && !interpolates_) {
+            // Static pinhole (the common case): the direction normalized once, in render space (the same as
+            // toRender's, to rounding, since the transform is linear).
+            const Transform& renderFromCamera = renderFromCamera_.start;
+            r.o = renderFromCamera.applyPoint(Point3(0, 0, 0));
+            r.d = normalize(renderFromCamera.applyVector(pCamera));
+            r.time = lerpf(cs.time, shutterOpen_, shutterClose_);
+            r.medium = medium_;
+            return r;
+        }
         r.o = Point3(0, 0, 0);
         r.d = normalize(pCamera);
         if (lensRadius_ > 0) {

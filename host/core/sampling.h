@@ -7,18 +7,27 @@
 
 namespace lc {
 
+// sin and cos of x in [-pi/4, pi/4] from their Taylor polynomials to x^9 and x^10 (truncation error below 2e-10;
+// about 1 ulp from float rounding): the concentric map's angle stays in that range, and this is several times
+// cheaper than the library's sincosf, which must reduce any argument.
+inline void sinCosQuarterPi(float x, float* s, float* c) {
+    float x2 = x * x;
+    *s = x * (1 + x2 * (-1.f / 6 + x2 * (1.f / 120 + x2 * (-1.f / 5040 + x2 * (1.f / 362880)))));
+    *c = 1 + x2 * (-0.5f + x2 * (1.f / 24 + x2 * (-1.f / 720 + x2 * (1.f / 40320 + x2 * (-1.f / 3628800)))));
+}
+
+// Shirley and Chiu's concentric map (pbrt-v4 A.5.1); in the second wedge cos(pi/2 - phi) = sin(phi) and
+// sin(pi/2 - phi) = cos(phi), so both take the angle phi in [-pi/4, pi/4].
 inline Point2 sampleUniformDiskConcentric(Point2 u) {
     Point2 o(2 * u.x - 1, 2 * u.y - 1);
     if (o.x == 0 && o.y == 0) return {0, 0};
-    float r, theta;
+    float s, c;
     if (std::abs(o.x) > std::abs(o.y)) {
-        r = o.x;
-        theta = (kPi / 4) * (o.y / o.x);
-    } else {
-        r = o.y;
-        theta = kPi / 2 - (kPi / 4) * (o.x / o.y);
+        sinCosQuarterPi((kPi / 4) * (o.y / o.x), &s, &c);
+        return {o.x * c, o.x * s};
     }
-    return {r * std::cos(theta), r * std::sin(theta)};
+    sinCosQuarterPi((kPi / 4) * (o.x / o.y), &s, &c);
+    return {o.y * s, o.y * c};
 }
 
 inline Vec3 sampleCosineHemisphere(Point2 u) {

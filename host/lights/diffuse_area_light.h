@@ -28,6 +28,7 @@ class DiffuseAreaLight : public Light {
     size_t primitive() const { return prim_; }
     float area() const { return area_; }
     bool twoSided() const { return twoSided_; }
+    bool hasAlpha() const { return alpha_ != nullptr; }
     RGB radiance() const { return L_ * scale_; }
 
   private:

@@ -25,11 +25,15 @@ class Material {
     virtual BSDF getBSDF(const SurfaceInteraction& si, ScratchBuffer& scratch) const = 0;
     // True when every lobe is diffuse (lets integrators and lightcuts skip glossy machinery).
     virtual bool isDiffuseOnly() const { return false; }
+    // True, with its reflectance (clamped to [0, 1] as getBSDF clamps it), for a "diffuse" material whose
+    // reflectance is constant and that has no normal map: the path tracer shades it without a BSDF object.
+    virtual bool constantDiffuseReflectance(RGB* /*r*/) const { return false; }
     virtual std::string toString() const = 0;
     // "string normalmap" (null: none).
     void setNormalMap(std::shared_ptr<const NormalMap> map) { normalMap_ = std::move(map); }
 
   protected:
+    bool hasNormalMap() const { return normalMap_ != nullptr; }
     // The BSDF of bxdf in the shading frame at si: si.ns, or the normal map's normal there, and si.dpdu.
     BSDF makeBSDF(const SurfaceInteraction& si, const BxDF* bxdf) const {
         if (!normalMap_) return BSDF(si.ns, si.dpdu, bxdf);

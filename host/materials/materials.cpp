@@ -81,6 +81,12 @@ class DiffuseMaterial final : public Material {
         return makeBSDF(si, scratch.make<DiffuseBxDF>(r));
     }
     bool isDiffuseOnly() const override { return true; }
+    bool constantDiffuseReflectance(RGB* r) const override {
+        RGB v;
+        if (hasNormalMap() || !reflectance_->isConstant(&v)) return false;
+        *r = rgbClamp(v, 0, 1);
+        return true;
+    }
     std::string toString() const override { return "[ DiffuseMaterial ]"; }
 
   private:

@@ -9,6 +9,7 @@ add_library(lc_render STATIC
   ../media/medium.cpp
   ../integrators/registry.cpp
   ../integrators/path/path_tracer.cpp
+  ../integrators/path/diffuse_fast_path.cpp
   ../integrators/many_lights/host_adapter.cpp
   ../integrators/many_lights/many_light_integrators.cpp
   progress.cpp

@@ -185,24 +185,55 @@ unsigned TriangleMesh::attach(RTCDevice device, RTCScene scene) const {
     return id;
 }
 
+// The hit point and normals at Embree's barycentrics.
+inline void TriangleMesh::hitPoint(unsigned prim, float u, float v, const unsigned vi[3], float b[3], Point3* p,
+                                   Normal3* ng, Normal3* ns) const {
+    hitBarycentrics(u, v, b);
+    *p = b[0] * p_[vi[0]] + b[1] * p_[vi[1]] + b[2] * p_[vi[2]];
+    *ng = orientedNormal(prim, vi, b[0], b[1], b[2], ns);
+}
+
 void TriangleMesh::computeInteraction(unsigned primID, float u, float v, const Ray& /*ray*/, float /*tHit*/,
                                       SurfaceInteraction* si) const {
     unsigned vi[3];
     triangle(primID, vi);
-    // Embree's barycentrics: p = (1 - u - v) p0 + u p1 + v p2.
-    float b1 = clampf(u, 0, 1), b2 = clampf(v, 0, 1);
-    float b0 = std::max(0.f, 1 - b1 - b2);
-    const Point3 &p0 = p_[vi[0]], &p1 = p_[vi[1]], &p2 = p_[vi[2]];
-    si->p = b0 * p0 + b1 * p1 + b2 * p2;
-    si->ng = orientedNormal(primID, vi, b0, b1, b2, &si->ns);
+    float b[3];
+    hitPoint(primID, u, v, vi, b, &si->p, &si->ng, &si->ns);
 
     Point2 uv0, uv1, uv2;
     vertexUVs(vi, uv0, uv1, uv2);
-    si->uv = b0 * uv0 + b1 * uv1 + b2 * uv2;
+    si->uv = b[0] * uv0 + b[1] * uv1 + b[2] * uv2;
     if (tri_[primID].uvDerivativesOk)
         uvDerivatives(vi, uv0, uv1, uv2, &si->dpdu, &si->dpdv);
     else
         coordinateSystem(si->ng, &si->dpdu, &si->dpdv);
+}
+
+void TriangleMesh::hitGeometry(unsigned prim, float u, float v, Point3* p, Normal3* ng, Normal3* ns) const {
+    unsigned vi[3];
+    triangle(prim, vi);
+    float b[3];
+    hitPoint(prim, u, v, vi, b, p, ng, ns);
+}
+
+bool TriangleMesh::flatNormals(unsigned prim, Normal3* ng, Normal3* ns) const {
+    unsigned vi[3];
+    triangle(prim, vi);
+    if (!n_.empty() && (n_[vi[0]] != n_[vi[1]] || n_[vi[0]] != n_[vi[2]])) return false;
+    *ng = orientedNormal(prim, vi, 1.f / 3, 1.f / 3, 1.f / 3, ns);
+    *ns = faceForward(*ns, *ng);
+    return true;
+}
+
+Vec3 TriangleMesh::shadingTangent(unsigned prim, const Normal3& ng) const {
+    Vec3 dpdu, dpdv;
+    unsigned vi[3];
+    triangle(prim, vi);
+    Point2 uv0, uv1, uv2;
+    vertexUVs(vi, uv0, uv1, uv2);
+    if (!tri_[prim].uvDerivativesOk || !uvDerivatives(vi, uv0, uv1, uv2, &dpdu, &dpdv))
+        coordinateSystem(ng, &dpdu, &dpdv);
+    return dpdu;
 }
 
 inline bool TriangleMesh::uvDerivatives(const unsigned v[3], Point2 uv0, Point2 uv1, Point2 uv2, Vec3* dpdu,

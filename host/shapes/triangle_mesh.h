@@ -50,6 +50,21 @@ class TriangleMesh final : public Shape {
     const Point3& position(size_t i) const { return p_[i]; }  // render space
     bool hasNormals() const { return !n_.empty(); }
     bool hasUV() const { return !uv_.empty(); }
+    // The part of computeInteraction that a diffuse shading point needs, with the same values: the hit point
+    // at Embree's barycentrics (u, v), the oriented geometric normal and the shading normal (not yet faced
+    // toward ng), and the frame's tangent dp/du (given the oriented ng).
+    void hitGeometry(unsigned prim, float u, float v, Point3* p, Normal3* ng, Normal3* ns) const;
+    Vec3 shadingTangent(unsigned prim, const Normal3& ng) const;
+    Point3 hitPosition(unsigned prim, float u, float v) const {  // inline: the fast path's every hit
+        float b[3];
+        hitBarycentrics(u, v, b);
+        const uint32_t* vi = &indices_[3 * size_t(prim)];
+        return b[0] * p_[vi[0]] + b[1] * p_[vi[1]] + b[2] * p_[vi[2]];
+    }
+    // True when the shading normal is the same all over triangle prim (the mesh has no N, or its three
+    // vertex normals are equal), with the oriented geometric normal and that shading normal (faced toward ng):
+    // what hitGeometry gives anywhere on it, to rounding.
+    bool flatNormals(unsigned prim, Normal3* ng, Normal3* ns) const;
     // Vertex indices of triangle `prim`.
     void triangle(size_t prim, unsigned v[3]) const {
         for (int k = 0; k < 3; ++k) v[k] = indices_[3 * prim + k];
@@ -57,10 +72,19 @@ class TriangleMesh final : public Shape {
 
   private:
     TriangleMesh() = default;
+    // Embree's barycentrics (u, v) as pbrt's (b0, b1, b2), with p = (1 - u - v) p0 + u p1 + v p2, clamped onto
+    // the triangle.
+    static void hitBarycentrics(float u, float v, float b[3]) {
+        b[1] = clampf(u, 0, 1);
+        b[2] = clampf(v, 0, 1);
+        b[0] = std::max(0.f, 1 - b[1] - b[2]);
+    }
     // Geometric normal of triangle `prim` (vertices v) oriented by pbrt-v4's rule: toward the interpolated
     // shading normal when the mesh has N, else flipped when ReverseOrientation XOR the transform swaps handedness.
     Normal3 orientedNormal(size_t prim, const unsigned v[3], float b0, float b1, float b2, Normal3* ns) const;
     void vertexUVs(const unsigned v[3], Point2& uv0, Point2& uv1, Point2& uv2) const;
+    void hitPoint(unsigned prim, float u, float v, const unsigned vi[3], float b[3], Point3* p, Normal3* ng,
+                  Normal3* ns) const;
     // sampleArea, written into *ss.
     void sampleAreaInto(size_t prim, Point2 u, ShapeSample* ss) const;
     // dp/du and dp/dv of triangle v with vertex uvs uv0..uv2 (pbrt-v4 section 6.5.3); false (and *dpdu,

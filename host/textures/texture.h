@@ -23,12 +23,15 @@ class FloatTexture {
   public:
     virtual ~FloatTexture() = default;
     virtual float evaluate(const TextureEvalContext& ctx) const = 0;
+    // True, with the value, for a texture that is the same everywhere ("constant" and plain values).
+    virtual bool isConstant(float* /*value*/) const { return false; }
 };
 
 class RGBTexture {
   public:
     virtual ~RGBTexture() = default;
     virtual RGB evaluate(const TextureEvalContext& ctx) const = 0;
+    virtual bool isConstant(RGB* /*value*/) const { return false; }
 };
 
 struct NamedTextures {

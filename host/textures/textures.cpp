@@ -17,6 +17,10 @@ class ConstantTexture final : public TextureOf<T> {
   public:
     explicit ConstantTexture(T v) : v_(v) {}
     T evaluate(const TextureEvalContext&) const override { return v_; }
+    bool isConstant(T* value) const override {
+        *value = v_;
+        return true;
+    }
 
   private:
     T v_;

@@ -14,6 +14,35 @@ TEST(Sampling, CosineHemisphereIsUnitAndUpper) {
     }
 }
 
+// The concentric map's polynomial sine and cosine: within 2 ulp of the double-precision functions over the
+// angles it takes, and the map itself within 2.5e-7 of the map written with std::sin and std::cos.
+TEST(Sampling, QuarterPiSinCosIsWithinTwoUlp) {
+    const int n = 1 << 20;
+    for (int i = 0; i <= n; ++i) {
+        float x = float(-kPi / 4 + (kPi / 2) * double(i) / n), s, c;
+        sinCosQuarterPi(x, &s, &c);
+        double ts = std::sin(double(x)), tc = std::cos(double(x));
+        if (ts != 0) {
+            EXPECT_LE(std::abs(s - ts), 2 * std::ldexp(1.0, std::ilogb(ts) - 23)) << x;
+        }
+        EXPECT_LE(std::abs(c - tc), 2 * std::ldexp(1.0, std::ilogb(tc) - 23)) << x;
+    }
+    for (int i = 0; i < 512; ++i)
+        for (int j = 0; j < 512; ++j) {
+            Point2 u((i + 0.5f) / 512, (j + 0.5f) / 512), d = sampleUniformDiskConcentric(u);
+            double ox = 2.0 * u.x - 1, oy = 2.0 * u.y - 1, r, theta;
+            if (std::abs(ox) > std::abs(oy)) {
+                r = ox;
+                theta = kPi / 4 * (oy / ox);
+            } else {
+                r = oy;
+                theta = kPi / 2 - kPi / 4 * (ox / oy);
+            }
+            EXPECT_NEAR(d.x, r * std::cos(theta), 2.5e-7);
+            EXPECT_NEAR(d.y, r * std::sin(theta), 2.5e-7);
+        }
+}
+
 TEST(Sampling, Distribution1DMatchesWeights) {
     Distribution1D d({1, 0, 3});
     EXPECT_NEAR(d.pmf(0), 0.25f, 1e-6f);

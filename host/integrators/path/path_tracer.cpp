@@ -15,6 +15,7 @@ PathSettings PathSettings::fromParams(const ParameterDictionary& params) {
     if (s.maxDepth < 0) errorAt(params.locationOf("maxdepth"), "\"maxdepth\" must be >= 0");
     if (params.getOneBool("regularize", false))
         warnOnce(params.locationOf("regularize"), "\"regularize\" is not implemented and has no effect");
+    s.diffuseFastPath = params.getOneBool("diffusefastpath", true);
     std::string ls = params.getOneString("lightsampler", "bvh");
     if (ls == "uniform") {
         s.uniformLightSampling = true;
@@ -32,6 +33,14 @@ std::string PathSettings::toString() const {
     return "maxdepth " + std::to_string(maxDepth) + " lightsampler " + (uniformLightSampling ? "uniform" : "power");
 }
 
+PathTracer::PathTracer(const Scene& scene, PathSettings settings, bool withMedia)
+    : scene_(scene), settings_(settings), withMedia_(withMedia && scene.hasMedia) {
+    if (settings_.diffuseFastPath)
+        diffuse_ = DiffuseSceneTables::build(scene, withMedia_, &whyNoFastPath_);
+    else
+        whyNoFastPath_ = "turned off";
+}
+
 std::string PathTracer::toString() const { return name() + " " + settings_.toString(); }
 
 void PathTracer::reportStats(Stats& stats) const {
@@ -47,6 +56,9 @@ void PathTracer::reportStats(Stats& stats) const {
     stats.set("mean_path_vertices", t.cameraRays ? double(t.bounces) / double(t.cameraRays) : 0.0);
     stats.set("light_samples", double(t.lightSamples));  // next-event estimates attempted
     if (withMedia_) stats.set("medium_scattering_events", double(t.mediumEvents));
+    // Which loop rendered (diffuse_fast_path.h), and if the general one, what in the scene needed it.
+    stats.set("diffuse_fast_path", diffuse_ ? 1.0 : 0.0);
+    if (!diffuse_) stats.set("diffuse_fast_path_unused_for", whyNoFastPath_);
 }
 
 float PathTracer::pickPmf(const Light* light) const {
@@ -60,8 +72,7 @@ float PathTracer::lightPdf(const LightSampleContext& ctx, const Light* light, co
 }
 
 RGB PathTracer::transmittance(const Ray& shadowRay, const Point3& pTo, RNG& rng) const {
-    // Shadow rays end just short of the light (relative epsilon) so they do not hit the emitter itself.
-    const float tEnd = 1 - 1e-4f;
+    const float tEnd = kShadowRayEnd;
     if (!withMedia_) return scene_.geometry.occluded(shadowRay, tEnd) ? RGB(0.f) : RGB(1.f);
     Ray ray = shadowRay;
     RGB tr(1.f);
@@ -107,6 +118,13 @@ RGB PathTracer::sampleDirect(const LightSampleContext& ctx, const SpawnTo& spawn
 
 RGB PathTracer::li(const Ray& cameraRay, Sampler& sampler, ThreadState& ts, int, int) const {
     // The samplers of the benchmark scenes by their final types, so that their get1D/get2D inline.
+    if (diffuse_) {
+        if (typeid(sampler) == typeid(PaddedSobolSampler))
+            return liDiffuse(cameraRay, static_cast<PaddedSobolSampler&>(sampler), ts);
+        if (typeid(sampler) == typeid(IndependentSampler))
+            return liDiffuse(cameraRay, static_cast<IndependentSampler&>(sampler), ts);
+        return liDiffuse(cameraRay, sampler, ts);
+    }
     if (typeid(sampler) == typeid(PaddedSobolSampler))
         return liWith(cameraRay, static_cast<PaddedSobolSampler&>(sampler), ts);
     if (typeid(sampler) == typeid(IndependentSampler))
