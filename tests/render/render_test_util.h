@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "host/render/render_job.h"
@@ -27,6 +29,19 @@ inline SceneError loadError(const std::string& text) {
     }
     ADD_FAILURE() << "expected a SceneError for:\n" << text;
     return SceneError(FileLoc{}, "");
+}
+
+// The bundled Cornell box (scenes/cornell-box/scene-v4.pbrt; tests run in the source tree) with its "sobol"
+// sampler replaced by `sampler`.
+inline std::string cornellBoxWithSampler(const std::string& sampler) {
+    std::ifstream in("scenes/cornell-box/scene-v4.pbrt");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string scene = text.str();
+    size_t at = scene.find("Sampler \"sobol\"");
+    EXPECT_NE(at, std::string::npos);
+    if (at != std::string::npos) scene.replace(at, 15, "Sampler \"" + sampler + "\"");
+    return scene;
 }
 
 inline RGB meanRGB(const Image& img) {

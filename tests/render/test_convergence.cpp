@@ -1,20 +1,11 @@
 // Per-pixel RMSE falls as 1/sqrt(spp): the Cornell box at 16 and 256 spp against a 4096-spp reference made
 // with the independent sampler (so a sampler that stops converging cannot hide behind its own reference).
-#include <fstream>
-#include <sstream>
-
 #include "render_test_util.h"
 
 using namespace lc;
 
 static Image renderCornell(int spp, const std::string& sampler, uint64_t seed) {
-    std::ifstream in("scenes/cornell-box/scene-v4.pbrt");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string scene = text.str();
-    size_t at = scene.find("Sampler \"sobol\"");
-    EXPECT_NE(at, std::string::npos);
-    scene.replace(at, 15, "Sampler \"" + sampler + "\"");
+    std::string scene = test::cornellBoxWithSampler(sampler);
     SceneOverrides ov;
     ov.xResolution = ov.yResolution = 24;
     ov.spp = spp;

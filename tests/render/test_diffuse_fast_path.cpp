@@ -1,8 +1,5 @@
 // The path tracer's diffuse fast path (host/integrators/path/diffuse_fast_path.h) against its general path: which
 // scenes take it, and that both give the same image, sample for sample, to float rounding.
-#include <fstream>
-#include <sstream>
-
 #include "render_test_util.h"
 
 using namespace lc;
@@ -28,14 +25,8 @@ Render render(const std::string& sceneText, int res, int spp, const std::string&
 
 // The bundled Cornell box (path, maxdepth 65) with another sampler and extra path parameters.
 std::string cornellBox(const std::string& sampler, const std::string& pathParams) {
-    std::ifstream in("scenes/cornell-box/scene-v4.pbrt");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string scene = text.str();
-    size_t at = scene.find("Sampler \"sobol\"");
-    EXPECT_NE(at, std::string::npos);
-    scene.replace(at, 15, "Sampler \"" + sampler + "\"");
-    at = scene.find("Integrator \"path\"");
+    std::string scene = test::cornellBoxWithSampler(sampler);
+    size_t at = scene.find("Integrator \"path\"");
     EXPECT_NE(at, std::string::npos);
     scene.replace(at, 17, "Integrator \"path\" " + pathParams);
     return scene;

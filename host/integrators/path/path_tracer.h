@@ -38,9 +38,6 @@ class PathTracer : public PixelIntegrator {
         hits_.assign(size_t(ctx.nThreads), HitRecord());
     }
     void reportStats(Stats& stats) const override;
-    // Whether li takes the fast path, and if not, why not (empty when it does).
-    bool usesDiffuseFastPath() const { return diffuse_ != nullptr; }
-    const std::string& whyNoDiffuseFastPath() const { return whyNoFastPath_; }
 
   private:
     // Shadow rays end just short of the light (relative epsilon) so they do not hit the emitter itself.
@@ -74,7 +71,7 @@ class PathTracer : public PixelIntegrator {
     PathSettings settings_;
     bool withMedia_;
     std::unique_ptr<const DiffuseSceneTables> diffuse_;  // null: every sample takes liWith
-    std::string whyNoFastPath_;
+    std::string whyNoFastPath_;  // what the scene needs that the fast path lacks (reported with --stats)
     mutable std::vector<Counters> counters_;
     // Per-thread hit record that li reuses (intersect() fills every field on a hit): a fresh local would be
     // zeroed for every camera sample. Cache-line aligned so that threads do not share lines.
