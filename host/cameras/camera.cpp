@@ -69,20 +69,30 @@ class PerspectiveCamera : public Camera {
         : Camera(rfc, s, lensRadius, focalDistance, medium), fov_(fov) {
         Transform screenFromCamera = perspective(fov, 1e-2f, 1000.f);
         cameraFromRaster_ = inverse(screenFromCamera) * inverse(rasterFromScreen(w, s));
+        // A static pinhole (the common case) maps the film point (x, y) to the render-space direction
+        // normalize(x dirX + y dirY + dir0): on the film plane (z = 0) cameraFromRaster is affine with a constant
+        // w, whose sign is all that survives normalization. The same rays as toRender's, to rounding.
+        const auto& a = cameraFromRaster_.matrix().m;
+        pinhole_ = lensRadius_ == 0 && !interpolates_ && a[3][0] == 0 && a[3][1] == 0 && a[3][3] != 0;
+        if (pinhole_) {
+            const Transform& renderFromCamera = renderFromCamera_.start;
+            float sign = a[3][3] > 0 ? 1.f : -1.f;
+            dirX_ = sign * renderFromCamera.applyVector(Vec3(a[0][0], a[1][0], a[2][0]));
+            dirY_ = sign * renderFromCamera.applyVector(Vec3(a[0][1], a[1][1], a[2][1]));
+            dir0_ = sign * renderFromCamera.applyVector(Vec3(a[0][3], a[1][3], a[2][3]));
+            origin_ = renderFromCamera.applyPoint(Point3(0, 0, 0));
+        }
     }
     Ray generateRay(const CameraSample& cs) const override {
-        Point3 pCamera = cameraFromRaster_.applyPoint(Point3(cs.pFilm.x, cs.pFilm.y, 0));
         Ray r;
-        if (lensRadius_ == 0 && !interpolates_) {
-            // Static pinhole (the common case): the direction normalized once, in render space (the same as
-            // toRender's, to rounding, since the transform is linear).
-            const Transform& renderFromCamera = renderFromCamera_.start;
-            r.o = renderFromCamera.applyPoint(Point3(0, 0, 0));
-            r.d = normalize(renderFromCamera.applyVector(pCamera));
+        if (pinhole_) {
+            r.o = origin_;
+            r.d = normalize(dirX_ * cs.pFilm.x + dirY_ * cs.pFilm.y + dir0_);
             r.time = lerpf(cs.time, shutterOpen_, shutterClose_);
             r.medium = medium_;
             return r;
         }
+        Point3 pCamera = cameraFromRaster_.applyPoint(Point3(cs.pFilm.x, cs.pFilm.y, 0));
         r.o = Point3(0, 0, 0);
         r.d = normalize(pCamera);
         if (lensRadius_ > 0) {
@@ -103,6 +113,9 @@ class PerspectiveCamera : public Camera {
 
   private:
     float fov_;
+    bool pinhole_ = false;
+    Vec3 dirX_, dirY_, dir0_;
+    Point3 origin_;
 };
 
 class OrthographicCamera : public Camera {

@@ -67,18 +67,68 @@ PaddedSobolSampler::PaddedSobolSampler(int spp, uint64_t seed) : Sampler(spp, se
         permMask_ = bits >= 32 ? 0xffffffffu : (1u << bits) - 1;
         permShift_ = std::max(1, bits / 2);
     }
+    tableSpp_ = spp > 1 && spp <= kTableMaxSpp && (spp & (spp - 1)) == 0;
+    if (tableSpp_) table_.assign(size_t(kTableDims) * 2 * size_t(spp), 0.f);
 }
+
+void PaddedSobolSampler::fillColumn(int dim) {
+    const DimKeys& k = keys(dim);
+    float* out = &table_[size_t(dim) * 2 * size_t(spp_)];
+    padded_sobol::pairColumn({k.owen0, k.owen1, k.xorKey, k.mulKey, permMask_, permShift_}, spp_, out, out + spp_);
+    columnStamp_[dim] = stamp_;
+}
+
+namespace padded_sobol {
+namespace {
+
+// permutedIndex and get2D's two values for each sample, in a loop the compiler vectorizes (no cycle walking:
+// n is a power of two, so the masked rounds stay below n).
+[[gnu::always_inline]] inline void pairColumnLoop(const PairKeys& k, int n, float* first, float* second) {
+    for (int s = 0; s < n; ++s) {
+        uint32_t v = uint32_t(s);
+        for (int round = 0; round < 4; ++round) {
+            v = ((v ^ k.xorKey[round]) * k.mulKey[round]) & k.mask;
+            v ^= v >> k.shift;
+        }
+        first[s] = toUnitFloat(reverseBits32(laineKarrasPermutation(v, k.owen0)));
+        second[s] = toUnitFloat(reverseBits32(laineKarrasPermutation(kReversedDim1.byByte[0][v], k.owen1)));
+    }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("avx2")]] void pairColumnAvx2(const PairKeys& k, int n, float* first, float* second) {
+    pairColumnLoop(k, n, first, second);
+}
+#endif
+void pairColumnBaseline(const PairKeys& k, int n, float* first, float* second) {
+    pairColumnLoop(k, n, first, second);
+}
+
+}  // namespace
+
+void pairColumn(const PairKeys& k, int n, float* first, float* second) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    // (An AVX-512 version was slower here: 1.35 s against 1.29 s on the Cornell box.)
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) return pairColumnAvx2(k, n, first, second);
+#endif
+    pairColumnBaseline(k, n, first, second);
+}
+
+}  // namespace padded_sobol
 
 void PaddedSobolSampler::startPixelSample(PixelCoord pixel, int index, int dimension) {
     if (pixel.x != pixel_.x || pixel.y != pixel_.y || pixelHash_ == 0) {
         pixelHash_ = hashValues(uint64_t(pixel.x), uint64_t(pixel.y), seed_) | 1;
         if (++stamp_ == 0) {  // wrapped: forget every entry
             for (DimKeys& k : cache_) k.stamp = 0;
+            for (uint32_t& c : columnStamp_) c = 0;
             stamp_ = 1;
         }
     }
     pixel_ = pixel;
     index_ = index;
+    tableOn_ = tableSpp_ && index >= 0 && index < spp_;
     dimension_ = dimension;
     indexLow_ = uint32_t(index % spp_);
     indexBase_ = uint32_t(index - index % spp_);

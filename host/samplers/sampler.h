@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "host/core/rng.h"
 #include "host/core/vecmath.h"
@@ -133,6 +134,20 @@ inline uint32_t reversedSobolDim1(uint32_t i) {
     return r;
 }
 
+// The permutation rounds and scrambling seeds of one dimension pair in one pixel (PaddedSobolSampler::DimKeys).
+struct PairKeys {
+    uint32_t owen0, owen1;
+    const uint32_t* xorKey;  // 4 rounds
+    const uint32_t* mulKey;
+    uint32_t mask;  // the permutation's [0, 2^bits) mask
+    int shift;
+};
+// Both values of the pair for samples 0 .. n-1 of a pixel (first[s], second[s]), for a power-of-two n <= 256
+// (the permutation then needs no cycle walking and the permuted index fits one byte of the dimension-1 table):
+// what get2D returns for each sample, computed a column at a time with SIMD where the CPU has AVX2
+// (sampler.cpp).
+void pairColumn(const PairKeys& k, int n, float* first, float* second);
+
 }  // namespace padded_sobol
 
 // Padded (0,2)-sequence sampler: every pair of dimensions takes the first two Sobol dimensions, with the
@@ -145,14 +160,25 @@ class PaddedSobolSampler final : public Sampler {
     void startPixelSample(PixelCoord pixel, int index, int dimension) override;
     // The Owen scramble of sobolDim0(i) = reverse(i) is reverse(laineKarrasPermutation(i)).
     float get1D() override {
+        const int dim = dimension_++;
+        if (tableOn_ && dim < kTableDims) return column(dim)[index_];
         using namespace padded_sobol;
-        const DimKeys& k = keys(dimension_++);
+        const DimKeys& k = keys(dim);
         return toUnitFloat(reverseBits32(laineKarrasPermutation(permutedIndex(k), k.owen0)));
     }
     Point2 get2D() override {
-        using namespace padded_sobol;
-        const DimKeys& k = keys(dimension_);
+        const int dim = dimension_;
         dimension_ += 2;
+        if (tableOn_ && dim < kTableDims) {
+            const float* c = column(dim);
+            return {c[index_], c[spp_ + index_]};
+        }
+        return computed2D(dim);
+    }
+    // What get2D at `dim` returns, computed directly (without the table below).
+    Point2 computed2D(int dim) {
+        using namespace padded_sobol;
+        const DimKeys& k = keys(dim);
         const uint32_t idx = permutedIndex(k);
         return {toUnitFloat(reverseBits32(laineKarrasPermutation(idx, k.owen0))),
                 toUnitFloat(reverseBits32(laineKarrasPermutation(reversedSobolDim1(idx), k.owen1)))};
@@ -213,6 +239,22 @@ class PaddedSobolSampler final : public Sampler {
     uint32_t stamp_ = 1;  // changes with the pixel
     DimKeys cache_[kCachedDims];
     DimKeys uncached_;
+    // The values of the first kTableDims dimensions for every sample of the pixel, each dimension's column
+    // (both values of its pair for all samples) filled at once, with SIMD, when a sample first asks for it: one
+    // at a time they made the Cornell box's path tracing ~20% slower than with the independent sampler, and the
+    // table takes 10% off (1.41 s -> 1.27 s, 256x256, 64 spp). 32 dimensions cover about three path vertices; a
+    // deeper table fills columns that few samples read (64 was slower, 16-32 alike). For power-of-two spp up
+    // to 256 and sample indices below spp; other samples compute their values directly.
+    static constexpr int kTableDims = 32, kTableMaxSpp = 256;
+    const float* column(int dim) {
+        if (columnStamp_[dim] != stamp_) fillColumn(dim);
+        return &table_[size_t(dim) * 2 * size_t(spp_)];
+    }
+    void fillColumn(int dim);
+    bool tableSpp_ = false;     // spp suits the table
+    bool tableOn_ = false;      // ... and so does the current sample
+    std::vector<float> table_;  // [dim][first, second][sample]
+    uint32_t columnStamp_[kTableDims] = {};
 };
 
 // Sampler "name": independent, stratified, sobol / zsobol / paddedsobol / halton / pmj02bn (the

@@ -192,3 +192,30 @@ TEST(Sampler, PaddedSobolDimensionsAreUncorrelatedWithinAPixel) {
     // Independent halves: |Binomial(64, 1/2)/64 - 1/2| averages about 0.05.
     EXPECT_LT(meanDeviation, 0.1);
 }
+
+// The padded Sobol sampler's per-pixel table (power-of-two spp up to 256, the first dimensions) returns what
+// the direct computation gives, bit for bit, for every sample in any order of get1D/get2D, pixel changes
+// included; and the spp it does not cover (non-powers of two, above 256, indices past spp) still work.
+TEST(Sampler, PaddedSobolTableMatchesDirectComputation) {
+    for (int spp : {2, 16, 64, 256, 24, 512}) {
+        SCOPED_TRACE(spp);
+        PaddedSobolSampler tabled(spp, 3), direct(spp, 3);
+        for (int pixel = 0; pixel < 3; ++pixel)
+            for (int index : {0, 1, spp / 2, spp - 1, spp + 5}) {
+                tabled.startPixelSample({pixel, 7}, index, 0);
+                for (int dim = 0; dim < 48;) {
+                    direct.startPixelSample({pixel, 7}, index, 0);
+                    Point2 want = direct.computed2D(dim);
+                    if ((dim + index) % 3 == 0) {  // mixed 1D and 2D requests, as paths make them
+                        EXPECT_EQ(tabled.get1D(), want.x) << "dim " << dim << " index " << index;
+                        dim += 1;
+                    } else {
+                        Point2 got = tabled.get2D();
+                        EXPECT_EQ(got.x, want.x) << "dim " << dim << " index " << index;
+                        EXPECT_EQ(got.y, want.y) << "dim " << dim << " index " << index;
+                        dim += 2;
+                    }
+                }
+            }
+    }
+}
