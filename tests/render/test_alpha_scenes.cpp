@@ -39,7 +39,9 @@ std::string litFloor(const std::string& integrator, const std::string& between,
 
 bool sameImage(const Image& a, const Image& b) { return a.width == b.width && a.pixels == b.pixels; }
 
-const char* kPath = "\"path\" \"integer maxdepth\" [3]";
+// The general path tracer throughout: a scene without alpha would otherwise take the diffuse fast path, whose
+// images equal the general path's to rounding, not bit for bit as these comparisons need.
+const char* kPath = "\"path\" \"integer maxdepth\" [3] \"bool diffusefastpath\" false";
 const char* kVpl = "\"vpl\" \"integer vpls\" [400] \"integer maxdepth\" [2]";
 
 }  // namespace

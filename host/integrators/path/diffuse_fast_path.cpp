@@ -162,7 +162,8 @@ RGB PathTracer::liDiffuse(const Ray& cameraRay, SamplerT& sampler, ThreadState& 
         float pdf = cosineHemispherePdf(std::abs(wiLocal.z));
         if (pdf == 0 || wiLocal.z == 0) break;
         Vec3 wi = frame.fromLocal(wiLocal);
-        beta *= surface.reflectance * kInvPi * absDot(wi, frame.z) / pdf;
+        // f cos / pdf = (R / pi) |cos| / (|cos| / pi) = R: liWith computes the quotient, equal to rounding.
+        beta *= surface.reflectance;
         prevPdf = pdf;
         prevCtx.p = p;
         prevCtx.n = ng;
@@ -242,7 +243,10 @@ RGB PathTracer::sampleDiffuseDirect(const DiffuseSceneTables& tables, const Poin
     if (scene_.geometry.occluded(shadow, kShadowRayEnd)) return {};
     float pl = pmf * pdf;
     if (isDelta) return f * Le / pl;
-    return f * Le * (powerHeuristic(pl, scatterPdf) / pl);
+    // powerHeuristic(pl, scatterPdf) / pl = pl / (pl^2 + scatterPdf^2), with one division instead of two.
+    float pl2 = pl * pl;
+    if (std::isinf(pl2)) return f * Le / pl;
+    return f * Le * (pl / (pl2 + scatterPdf * scatterPdf));
 }
 
 template RGB PathTracer::liDiffuse(const Ray&, PaddedSobolSampler&, ThreadState&) const;

@@ -1,8 +1,9 @@
 // The path tracer's fast path for scenes that need nothing more than it handles: static triangle meshes with
 // "diffuse" materials of constant reflectance, no alpha masks, normal maps, object instances, motion blur or media
 // (the Cornell box, and most lighting benchmarks). It is PathTracer::liWith's estimator, sample for sample: the
-// same sampler dimensions in the same order and the same formulas (pbrt-v4's), so its images agree with the
-// general path's to float rounding. What it leaves out is the generality: a hit computes its position only and
+// same sampler dimensions in the same order and the same formulas (pbrt-v4's), or algebraically equal ones
+// with fewer divisions, so its images agree with the general path's to float rounding. What it leaves out is
+// the generality: a hit computes its position only and
 // takes the normals and shading frame of a flat-shaded triangle from a table built once (smooth triangles
 // compute theirs), a material is a reflectance looked up by geometry ID (no texture, resolve or BSDF object), and
 // triangle area lights are sampled from a table without virtual calls (docs/design.md has the measurements).
