@@ -49,10 +49,9 @@ class Shape {
                                     SurfaceInteraction* si) const = 0;
     virtual std::string toString() const = 0;
 
-  protected:
     // The default sampleFrom's conversion of an area sample seen from ref to solid angle (sets wi, scales pdf by
     // d^2 / |cos| at the sampled point); false if degenerate. Shared with the shapes that avoid the virtual
-    // calls of the default.
+    // calls of the default, and with the path tracer's fast path, which samples its table's triangles.
     static bool toSolidAngle(const Point3& ref, ShapeSample* ss) {
         Vec3 wi = ss->p - ref;
         float d2 = lengthSquared(wi);
@@ -66,6 +65,8 @@ class Shape {
         ss->wi = wi;
         return true;
     }
+
+  protected:
     // The default pdfFrom, given the area density at pHit.
     static float solidAnglePdf(float pdfArea, const Point3& ref, const Point3& pHit, const Normal3& nHit);
 };

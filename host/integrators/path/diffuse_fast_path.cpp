@@ -208,20 +208,20 @@ RGB PathTracer::sampleDiffuseDirect(const DiffuseSceneTables& tables, const Poin
     float pdf;
     bool isDelta = false;
     if (entry.flatTriangle) {
+        // TriangleMesh::sampleFrom with the table's vertices and normal.
         float b0, b1;
         sampleUniformTriangle(uDir, &b0, &b1);
         float b2 = 1 - b0 - b1;
-        pLight = b0 * entry.p0 + b1 * entry.p1 + b2 * entry.p2;
-        wi = pLight - p;
-        float d2 = lengthSquared(wi);
-        if (!(d2 > 0)) return {};
-        wi /= std::sqrt(d2);
-        float cosLight = absDot(entry.n, wi);
-        if (!(cosLight > 0)) return {};
-        pdf = entry.invArea * (d2 / cosLight);
-        if (!std::isfinite(pdf) || !(pdf > 0)) return {};
-        if (!entry.twoSided && !(dot(entry.n, -wi) > 0)) return {};
+        ShapeSample ss;
+        ss.p = b0 * entry.p0 + b1 * entry.p1 + b2 * entry.p2;
+        ss.n = entry.n;
+        ss.pdf = entry.invArea;
+        if (!Shape::toSolidAngle(p, &ss) || !(ss.pdf > 0)) return {};
+        if (!entry.twoSided && !(dot(entry.n, -ss.wi) > 0)) return {};
         Le = entry.Le;
+        pLight = ss.p;
+        wi = ss.wi;
+        pdf = ss.pdf;
     } else {
         std::optional<LightLiSample> ls = entry.light->sampleLi(LightSampleContext{p, ng, time}, uDir);
         if (!ls || ls->L.isBlack() || !(ls->pdf > 0)) return {};
