@@ -50,7 +50,8 @@ class Camera {
 };
 
 // Camera "perspective" | "orthographic" with pbrt-v4's parameters (fov, lensradius, focaldistance,
-// screenwindow, frameaspectratio), or "spherical" ("mapping" equalarea | equirectangular). `renderFromCamera` is the inverse of the CTM at the Camera directive.
+// screenwindow, frameaspectratio), or "spherical" ("mapping" equalarea | equirectangular). `renderFromCamera` is
+// the inverse of the CTM at the Camera directive.
 std::unique_ptr<Camera> createCamera(const std::string& name, const ParameterDictionary& params,
                                      const AnimatedTransform& renderFromCamera, const CameraSettings& settings,
                                      const Medium* medium, const FileLoc& loc);

@@ -154,12 +154,19 @@ TEST(AlphaCutouts, InstancedShapesKeepTheirMask) {
     EXPECT_NEAR(si.p.z, 0.f, 1e-5f);
 }
 
-TEST(AlphaCutouts, ManyHolesThenASolidSurface) {
-    SceneGeometry scene;
-    for (int i = 0; i < 20; ++i)
-        scene.addShape(squareAt(0.1f * i), withAlpha(std::make_shared<ConstantAlpha>(0.f)));
+namespace {
+// `count` squares of alpha 0, `spacing` apart from z = 0 up, then a solid one (material 1) at z = 5.
+void addHolesThenASolidSquare(SceneGeometry& scene, int count, float spacing) {
+    for (int i = 0; i < count; ++i)
+        scene.addShape(squareAt(spacing * float(i)), withAlpha(std::make_shared<ConstantAlpha>(0.f)));
     scene.addShape(squareAt(5), withAlpha(nullptr, 1));
     scene.commit();
+}
+}  // namespace
+
+TEST(AlphaCutouts, ManyHolesThenASolidSurface) {
+    SceneGeometry scene;
+    addHolesThenASolidSquare(scene, 20, 0.1f);
     SurfaceInteraction si;
     ASSERT_TRUE(scene.intersect(upAt(0.4f, 0.4f), kInfinity, &si));
     EXPECT_EQ(si.material, fakeMaterial(1));
@@ -169,10 +176,7 @@ TEST(AlphaCutouts, ManyHolesThenASolidSurface) {
 TEST(AlphaCutouts, ARayEndsAfterTheHoleLimit) {
     // 300 holes in a row exceed the documented limit of 256: the ray ends there instead of looping.
     SceneGeometry scene;
-    for (int i = 0; i < 300; ++i)
-        scene.addShape(squareAt(0.01f * i), withAlpha(std::make_shared<ConstantAlpha>(0.f)));
-    scene.addShape(squareAt(5), withAlpha(nullptr, 1));
-    scene.commit();
+    addHolesThenASolidSquare(scene, 300, 0.01f);
     SurfaceInteraction si;
     EXPECT_FALSE(scene.intersect(upAt(0.4f, 0.4f), kInfinity, &si));
 }
