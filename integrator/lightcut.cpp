@@ -119,13 +119,19 @@ float clusterErrorBound(const ClusterInfo& c, VPLKind kind, const ShadingPoint& 
 }
 
 namespace {
+constexpr uint32_t kNoLight = 0xffffffffu;
+
+// An inner node of the cut. Its estimate is V * sum over its two children of I_child * MG(child's
+// representative): the unshadowed part from two points of the cluster, the visibility from one shadow ray.
 struct CutNode {
     float bound;
     uint32_t ref;
     uint8_t kind;
+    bool estimatedV;    // v is the adaptive shadow test's ratio, not visLight's own ray
+    float v;            // visibility used for the estimate
+    uint32_t visLight;  // the light whose visibility v is (kNoLight: none was needed)
     RGB estimate;
-    RGB mgv;  // M G V of the representative: estimate / intensity per channel
-    bool estimatedV;  // V is the adaptive shadow test's ratio, not the representative's own ray
+    RGB mgChild[2];  // M G at unit intensity of each child's representative
     bool operator<(const CutNode& o) const { return bound < o.bound; }
 };
 }  // namespace
@@ -148,61 +154,91 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     int visibleRays = 0;
     float skippedLeafBound = 0;  // the unshadowed contributions of leaves whose ray was skipped
     auto threshold = [&] { return settings_.maxError * std::max(total.luminance(), absoluteFloor_); };
-    // The representative's unshadowed M G I and its visibility (one shadow ray, or the ratio); `bound` limits
-    // what the cluster can contribute (for a leaf: < 0, its own unshadowed value is the limit).
-    bool lastEstimated = false;  // whether the last evalRep used the ratio
-    auto evalRep = [&](uint32_t light, float bound, const RGB& clusterIntensity) {
-        lastEstimated = false;
-        // M G per channel, from the representative at unit intensity: dividing its estimate by its intensity
-        // would zero every channel the representative lacks for the whole cluster (found by the stress suite).
+    // M G of a light at unit intensity: dividing an estimate by the light's intensity would zero every channel
+    // the light lacks for the whole cluster (found by the stress suite).
+    auto unitMG = [&](uint32_t light) {
         const VPL& v = vpls_.lights[light];
         if (v.intensity.isBlack()) return RGB(0.f);
         VPL unit = v;
         unit.intensity = RGB(1.f);
-        RGB mg = vplUnshadowed(unit, sp, minDist2);
-        if (mg.isBlack()) return RGB(0.f);
-        if (settings_.adaptiveShadow > 0 && st.shadowRays >= kMinTested) {
-            float limit = bound >= 0 ? bound : (mg * clusterIntensity).luminance();
-            if (limit <= settings_.adaptiveShadow * threshold()) {
-                st.shadowRaysSkipped++;
-                lastEstimated = true;
-                if (bound < 0) skippedLeafBound += limit;
-                return mg * (float(visibleRays) / float(st.shadowRays));
-            }
+        return vplUnshadowed(unit, sp, minDist2);
+    };
+    // The visibility of `light` (one shadow ray, or the ratio); `limit` bounds what depends on it.
+    bool lastEstimated = false;
+    auto visibility = [&](uint32_t light, float limit, bool leaf) {
+        lastEstimated = false;
+        if (settings_.adaptiveShadow > 0 && st.shadowRays >= kMinTested &&
+            limit <= settings_.adaptiveShadow * threshold()) {
+            st.shadowRaysSkipped++;
+            lastEstimated = true;
+            if (leaf) skippedLeafBound += limit;
+            return float(visibleRays) / float(st.shadowRays);
         }
         st.shadowRays++;
-        bool visible = vplVisible(v, sp, host_);
+        bool visible = vplVisible(vpls_.lights[light], sp, host_);
         visibleRays += visible;
-        return visible ? mg : RGB(0.f);  // M G V per channel
+        return visible ? 1.f : 0.f;
     };
-    // A child sharing its parent's representative reuses the parent's M G V, except a leaf whose parent only
-    // had the estimated visibility: a leaf's estimate must be its own (its error bound is 0).
+    auto repOf = [&](const LightTree& tree, uint32_t ref) {
+        return isLeaf(ref) ? leafLight(ref) : tree.node(ref).representative;
+    };
+    // A node entering the cut, with the M G of its representative when the parent knows it. The child whose
+    // visibility light is its parent's reuses the parent's ray, except a leaf whose parent only had the
+    // estimated visibility: a leaf's estimate must be its own (its error bound is 0).
     auto consider = [&](uint32_t ref, VPLKind kind, const LightTree& tree, const CutNode* parent,
-                        uint32_t parentRep) {
-        ClusterInfo c = tree.info(ref, vpls_);
+                        const RGB* knownMG) {
         st.nodesVisited++;
-        bool leaf = isLeaf(ref);
-        float bound = leaf ? 0.f : clusterErrorBound(c, kind, sp, minDist2);
-        if (!leaf && bound == 0) return;  // no light of the cluster reaches sp: dropped without a ray
-        RGB mgv;
-        bool estimated;
-        if (parent && c.representative == parentRep && !(leaf && parent->estimatedV)) {
-            mgv = parent->mgv;
-            estimated = parent->estimatedV;
-        } else {
-            mgv = evalRep(c.representative, leaf ? -1.f : bound, c.intensity);
-            estimated = lastEstimated;
-        }
-        RGB est = mgv * c.intensity;
-        total += est;
-        if (leaf)
+        if (isLeaf(ref)) {
+            uint32_t light = leafLight(ref);
+            const VPL& v = vpls_.lights[light];
+            RGB mg = knownMG ? *knownMG : unitMG(light);
+            if (mg.isBlack() || v.intensity.isBlack()) {
+                st.cutSize++;
+                return;
+            }
+            RGB unshadowed = mg * v.intensity;
+            float vis = parent && light == parent->visLight && !parent->estimatedV
+                            ? parent->v
+                            : visibility(light, unshadowed.luminance(), true);
+            total += unshadowed * vis;
             st.cutSize++;
-        else
-            push({bound, ref, uint8_t(kind), est, mgv, estimated});
+            return;
+        }
+        const LightTreeNode& node = tree.node(ref);
+        ClusterInfo c{node.box, node.intensity, {node.coneAxis, node.coneCos}, node.representative};
+        float bound = clusterErrorBound(c, kind, sp, minDist2);
+        if (bound == 0) return;  // no light of the cluster reaches sp: dropped without a ray
+        CutNode n{bound, ref, uint8_t(kind), false, 0.f, kNoLight, RGB(0.f), {RGB(0.f), RGB(0.f)}};
+        RGB unshadowed(0.f);
+        uint32_t best = kNoLight;
+        for (int k = 0; k < 2; ++k) {
+            uint32_t rep = repOf(tree, node.child[k]);
+            n.mgChild[k] = knownMG && rep == node.representative ? *knownMG : unitMG(rep);
+            RGB childIntensity =
+                isLeaf(node.child[k]) ? vpls_.lights[rep].intensity : tree.node(node.child[k]).intensity;
+            RGB part = n.mgChild[k] * childIntensity;
+            unshadowed += part;
+            // Visibility from the node's representative, or the other child's when the representative's
+            // unshadowed contribution is 0 (behind the surface: its ray would say nothing about the cluster).
+            if (!part.isBlack() && (best == kNoLight || rep == node.representative)) best = rep;
+        }
+        if (best != kNoLight) {
+            n.visLight = best;
+            if (parent && best == parent->visLight) {
+                n.v = parent->v;
+                n.estimatedV = parent->estimatedV;
+            } else {
+                n.v = visibility(best, bound, false);
+                n.estimatedV = lastEstimated;
+            }
+            n.estimate = unshadowed * n.v;
+        }
+        total += n.estimate;
+        push(n);
     };
     for (int k = 0; k < kVPLKindCount; ++k) {
         const LightTree& t = forest_.trees[size_t(k)];
-        if (!t.empty()) consider(t.root(), VPLKind(k), t, nullptr, 0);
+        if (!t.empty()) consider(t.root(), VPLKind(k), t, nullptr, nullptr);
     }
     while (!heap.empty()) {
         const CutNode& top = heap.front();
@@ -213,7 +249,7 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         total -= n.estimate;
         const LightTree& t = forest_.trees[n.kind];
         const LightTreeNode& node = t.node(n.ref);
-        for (uint32_t child : node.child) consider(child, VPLKind(n.kind), t, &n, node.representative);
+        for (int k = 0; k < 2; ++k) consider(node.child[k], VPLKind(n.kind), t, &n, &n.mgChild[k]);
     }
     st.cutSize += int(heap.size());
     st.errorBound = skippedLeafBound;
