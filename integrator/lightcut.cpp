@@ -19,6 +19,7 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
     std::string rep = params.getOneString("representative", "central");
     s.treeSeed = params.getOneInt("treeseed", -1);
     s.adaptiveShadow = params.getOneFloat("adaptiveshadow", 0.f);
+    s.occlusionCulling = params.getOneBool("occlusionculling", true);
     if (!(s.adaptiveShadow >= 0 && s.adaptiveShadow < 1))
         errorAt(params.locationOf("adaptiveshadow"), "\"adaptiveshadow\" must be in [0, 1) (0 turns it off)");
     if (!(s.maxError > 0) || !std::isfinite(s.maxError))
@@ -47,10 +48,12 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
 
 std::string LightcutSettings::toString() const {
     return "maxerror " + std::to_string(maxError) + " maxcutsize " + std::to_string(maxCutSize) + " minerror " +
-           std::to_string(minError) + " treebuilder " + (builder == TreeBuilder::TopDown ? "topdown" : "bottomup") +
+           std::to_string(minError) + " treebuilder " +
+           (builder == TreeBuilder::TopDown ? "topdown" : "bottomup") +
            (representatives == RepresentativeChoice::Random ? " representative random" : "") +
            (treeSeed >= 0 ? " treeseed " + std::to_string(treeSeed) : "") +
-           (adaptiveShadow > 0 ? " adaptiveshadow " + std::to_string(adaptiveShadow) : "");
+           (adaptiveShadow > 0 ? " adaptiveshadow " + std::to_string(adaptiveShadow) : "") +
+           (occlusionCulling ? "" : " occlusionculling false");
 }
 
 size_t LightForest::memoryBytes() const {
@@ -130,6 +133,7 @@ struct CutNode {
     bool estimatedV;    // v is the adaptive shadow test's ratio, not visLight's own ray
     float v;            // visibility used for the estimate
     uint32_t visLight;  // the light whose visibility v is (kNoLight: none was needed)
+    int32_t blocker;    // a triangle that blocks visLight's ray (index into the cut's blockers), or -1
     RGB estimate;
     RGB mgChild[2];  // M G at unit intensity of each child's representative
     bool operator<(const CutNode& o) const { return bound < o.bound; }
@@ -154,6 +158,13 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     int visibleRays = 0;
     float skippedLeafBound = 0;  // the unshadowed contributions of leaves whose ray was skipped
     auto threshold = [&] { return settings_.maxError * std::max(total.luminance(), absoluteFloor_); };
+    // Triangles that blocked this cut's shadow rays: a cluster behind one of them, inside its shadow volume
+    // from sp, is occluded as a whole (bounds/visibility_bounds.h) and leaves the cut with bound 0.
+    thread_local std::vector<OccluderTriangle> blockers;
+    blockers.clear();
+    auto blocks = [&](int32_t blocker, const Bounds3& box) {
+        return blocker >= 0 && triangleBlocksBox(sp.p, blockers[size_t(blocker)], box);
+    };
     // M G of a light at unit intensity: dividing an estimate by the light's intensity would zero every channel
     // the light lacks for the whole cluster (found by the stress suite).
     auto unitMG = [&](uint32_t light) {
@@ -165,8 +176,10 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     };
     // The visibility of `light` (one shadow ray, or the ratio); `limit` bounds what depends on it.
     bool lastEstimated = false;
+    int32_t lastBlocker = -1;  // the triangle that blocked the last ray, when the host reported one
     auto visibility = [&](uint32_t light, float limit, bool leaf) {
         lastEstimated = false;
+        lastBlocker = -1;
         if (settings_.adaptiveShadow > 0 && st.shadowRays >= kMinTested &&
             limit <= settings_.adaptiveShadow * threshold()) {
             st.shadowRaysSkipped++;
@@ -175,7 +188,19 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             return float(visibleRays) / float(st.shadowRays);
         }
         st.shadowRays++;
-        bool visible = vplVisible(vpls_.lights[light], sp, host_);
+        const VPL& v = vpls_.lights[light];
+        bool visible;
+        if (!leaf && settings_.occlusionCulling && v.kind != VPLKind::Directional) {
+            bool found = false;
+            OccluderTriangle tri;
+            visible = host_.visibleOrBlocker(sp, v.p, &tri, &found);
+            if (found) {
+                lastBlocker = int32_t(blockers.size());
+                blockers.push_back(tri);
+            }
+        } else {
+            visible = vplVisible(v, sp, host_);
+        }
         visibleRays += visible;
         return visible ? 1.f : 0.f;
     };
@@ -197,9 +222,15 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
                 return;
             }
             RGB unshadowed = mg * v.intensity;
-            float vis = parent && light == parent->visLight && !parent->estimatedV
-                            ? parent->v
-                            : visibility(light, unshadowed.luminance(), true);
+            float vis;
+            if (parent && light == parent->visLight && !parent->estimatedV) {
+                vis = parent->v;
+            } else if (parent && blocks(parent->blocker, Bounds3(v.p))) {
+                st.clustersCulled++;  // behind the triangle that blocked the parent's ray: no ray needed
+                vis = 0;
+            } else {
+                vis = visibility(light, unshadowed.luminance(), true);
+            }
             total += unshadowed * vis;
             st.cutSize++;
             return;
@@ -208,7 +239,11 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         ClusterInfo c{node.box, node.intensity, {node.coneAxis, node.coneCos}, node.representative};
         float bound = clusterErrorBound(c, kind, sp, minDist2);
         if (bound == 0) return;  // no light of the cluster reaches sp: dropped without a ray
-        CutNode n{bound, ref, uint8_t(kind), false, 0.f, kNoLight, RGB(0.f), {RGB(0.f), RGB(0.f)}};
+        if (parent && blocks(parent->blocker, node.box)) {
+            st.clustersCulled++;
+            return;
+        }
+        CutNode n{bound, ref, uint8_t(kind), false, 0.f, kNoLight, -1, RGB(0.f), {RGB(0.f), RGB(0.f)}};
         RGB unshadowed(0.f);
         uint32_t best = kNoLight;
         for (int k = 0; k < 2; ++k) {
@@ -227,9 +262,15 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             if (parent && best == parent->visLight) {
                 n.v = parent->v;
                 n.estimatedV = parent->estimatedV;
+                n.blocker = parent->blocker;
             } else {
                 n.v = visibility(best, bound, false);
                 n.estimatedV = lastEstimated;
+                n.blocker = lastBlocker;
+                if (blocks(n.blocker, node.box)) {
+                    st.clustersCulled++;
+                    return;
+                }
             }
             n.estimate = unshadowed * n.v;
         }

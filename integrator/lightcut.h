@@ -18,6 +18,15 @@
 // | adaptiveshadow| float   | 0 (off)  | Ward-style adaptive shadow test: a representative whose cluster can  |
 // |               |         |          | add at most this fraction of the threshold gets the cut's visibility |
 // |               |         |          | ratio so far instead of a shadow ray                                |
+// | occlusion-    | bool    | true     | a cluster wholly inside the shadow volume of a triangle that blocked |
+// | culling       |         |          | one of the cut's rays is occluded: V = 0, bound 0, no more rays      |
+//
+// A cluster's estimate is V(representative) * sum over its two children of I_child * M G(child's
+// representative): the paper's M G V I_C with the unshadowed part taken at two points of the cluster (less
+// bias from the convexity of 1/d^2 and of the clipped cosines over a large cluster), for one more M G
+// evaluation per node. It stays within [0, bound], so the error bound holds as in the paper. On 128x128
+// whole images (100k VPLs, maxerror 0.02) it moved the Cornell box from 82.5% to 95.8% of pixels within 2% of
+// vpl (docs/lightcuts.md).
 #pragma once
 
 #include <array>
@@ -38,6 +47,7 @@ struct LightcutSettings {
     RepresentativeChoice representatives = RepresentativeChoice::Central;
     int64_t treeSeed = -1;  // < 0: the VPL seed
     float adaptiveShadow = 0;
+    bool occlusionCulling = true;
     static LightcutSettings fromParams(const ParameterDictionary& params);
     std::string toString() const;
 };
@@ -48,6 +58,7 @@ struct CutStats {
     int shadowRays = 0;     // visibility queries cast
     int shadowRaysSkipped = 0;  // representatives given the visibility ratio instead (adaptiveshadow)
     int nodesVisited = 0;   // nodes whose bound was computed
+    int clustersCulled = 0;  // clusters (or lights) found wholly behind a blocking triangle: V = 0, no ray
     float errorBound = 0;   // sum of the final cut's error bounds (luminance)
     float estimate = 0;     // luminance of the result
 };

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "bounds/material_bounds.h"
+#include "bounds/visibility_bounds.h"
 #include "host/core/rgb.h"
 #include "host/core/vecmath.h"
 
@@ -103,6 +104,16 @@ class ManyLightHost {
     virtual bool visible(const ShadingPoint& sp, const Point3& q) const = 0;
     // True when nothing blocks the ray from sp toward direction w (to infinity).
     virtual bool visibleToward(const ShadingPoint& sp, const Vec3& w) const = 0;
+    // visible(sp, q), and when the segment is blocked by an opaque triangle, that triangle (true in *found):
+    // lightcuts then tests whole clusters against it (bounds/visibility_bounds.h). A host that cannot tell
+    // keeps this default, which reports no triangle; the bundled one reports them in static scenes without
+    // alpha masks or media.
+    virtual bool visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
+                                  bool* found) const {
+        *found = false;
+        (void)blocker;
+        return visible(sp, q);
+    }
 };
 
 }  // namespace lc

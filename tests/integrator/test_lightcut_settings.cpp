@@ -25,6 +25,11 @@ ParsedParameter intParam(const std::string& name, int v, int line) {
     p.ints = {v};
     return p;
 }
+ParsedParameter boolParam(const std::string& name, bool v, int line) {
+    ParsedParameter p = param("bool", name, line);
+    p.bools = {uint8_t(v)};
+    return p;
+}
 ParsedParameter floatParam(const std::string& name, float v, int line) {
     ParsedParameter p = param("float", name, line);
     p.floats = {v};
@@ -57,13 +62,14 @@ TEST(LightcutSettings, Defaults) {
     EXPECT_EQ(s.representatives, RepresentativeChoice::Central);
     EXPECT_EQ(s.treeSeed, -1);
     EXPECT_EQ(s.adaptiveShadow, 0.f);
+    EXPECT_TRUE(s.occlusionCulling);
 }
 
 TEST(LightcutSettings, ReadsEveryParameter) {
     ParameterDictionary dict({floatParam("maxerror", 0.01f, 3), intParam("maxcutsize", 50, 4),
                               floatParam("minerror", 0.f, 5), stringParam("treebuilder", "topdown", 6),
                               stringParam("representative", "random", 7), intParam("treeseed", 9, 8),
-                              floatParam("adaptiveshadow", 0.25f, 9)},
+                              floatParam("adaptiveshadow", 0.25f, 9), boolParam("occlusionculling", false, 10)},
                              kLoc);
     LightcutSettings s = LightcutSettings::fromParams(dict);
     EXPECT_EQ(s.maxError, 0.01f);
@@ -73,7 +79,9 @@ TEST(LightcutSettings, ReadsEveryParameter) {
     EXPECT_EQ(s.representatives, RepresentativeChoice::Random);
     EXPECT_EQ(s.treeSeed, 9);
     EXPECT_EQ(s.adaptiveShadow, 0.25f);
+    EXPECT_FALSE(s.occlusionCulling);
     EXPECT_NE(s.toString().find("representative random"), std::string::npos);
+    EXPECT_NE(s.toString().find("occlusionculling false"), std::string::npos);
 }
 
 TEST(LightcutSettings, BadValuesFailAtTheirLine) {

@@ -19,12 +19,10 @@ static RenderResult renderAt(const std::string& file, int resolution, const std:
     return renderScene(*scene, opt);
 }
 
-static void expectWithinBoundsOfBruteForce(const std::string& file, int resolution) {
-    const std::string vpls = " \"integer vpls\" [4000] \"integer vplseed\" [3]";
-    RenderResult lc = renderAt(file, resolution, "lightcuts" + vpls);
-    RenderResult ref = renderAt(file, resolution, "vpl" + vpls);
-    ASSERT_TRUE(test::allFinite(lc.image));
-    EXPECT_EQ(lc.stats.number("vpl_count"), ref.stats.number("vpl_count"));
+// Every pixel of lc differs from ref by at most its lightcuts.errorbound AOV (up to float rounding); returns the
+// mean relative error and records the accuracy figures.
+static double expectPixelsWithinTheirBounds(const RenderResult& lc, const RenderResult& ref,
+                                            const std::string& what) {
     int within = 0, total = 0, boundViolations = 0;
     double worst = 0, relSum = 0;
     for (int y = 0; y < lc.image.height; ++y)
@@ -43,9 +41,19 @@ static void expectWithinBoundsOfBruteForce(const std::string& file, int resoluti
     ::testing::Test::RecordProperty("share_within_2_percent", std::to_string(double(within) / total));
     ::testing::Test::RecordProperty("mean_relative_error", std::to_string(relSum / total));
     ::testing::Test::RecordProperty("worst_relative_error", std::to_string(worst));
-    EXPECT_EQ(boundViolations, 0) << file;
-    EXPECT_LT(relSum / total, 0.02) << file << ": share within 2%: " << double(within) / total << ", worst "
+    EXPECT_EQ(boundViolations, 0) << what;
+    EXPECT_LT(relSum / total, 0.02) << what << ": share within 2%: " << double(within) / total << ", worst "
                                     << worst;
+    return relSum / total;
+}
+
+static void expectWithinBoundsOfBruteForce(const std::string& file, int resolution) {
+    const std::string vpls = " \"integer vpls\" [4000] \"integer vplseed\" [3]";
+    RenderResult lc = renderAt(file, resolution, "lightcuts" + vpls);
+    RenderResult ref = renderAt(file, resolution, "vpl" + vpls);
+    ASSERT_TRUE(test::allFinite(lc.image));
+    EXPECT_EQ(lc.stats.number("vpl_count"), ref.stats.number("vpl_count"));
+    expectPixelsWithinTheirBounds(lc, ref, file);
     // Sublinear: far fewer shadow rays than brute force.
     EXPECT_LT(lc.stats.number("shadow_rays") * 5, ref.stats.number("shadow_rays")) << file;
     EXPECT_LE(lc.stats.number("mean_cut_size"), 1000) << file;
@@ -59,6 +67,47 @@ TEST(LightcutsVsVPL, CornellBoxPixelsWithinTheirErrorBoundOfBruteForce) {
 
 TEST(LightcutsVsVPL, CoatedConductorPixelsWithinTheirErrorBoundOfBruteForce) {
     expectWithinBoundsOfBruteForce("scenes/killeroos/killeroo-coated-gold.pbrt", 48);
+}
+
+// Occlusion culling: a floor under a small light with a large opaque square in between. Clusters of the light
+// behind the square are proven occluded without further rays (clusters_culled_by_blockers > 0, fewer shadow
+// rays than with "bool occlusionculling" false), and both renders stay within their error bounds of vpl.
+TEST(LightcutsVsVPL, OcclusionCullingIsExactAndSavesRays) {
+    std::string scene =
+        "Film \"rgb\" \"integer xresolution\" [32] \"integer yresolution\" [32]\n"
+        "LookAt 0 3 3  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" [50]\nWorldBegin\n"
+        "Material \"diffuse\" \"rgb reflectance\" [0.5 0.5 0.5]\n"
+        "Shape \"trianglemesh\" \"point3 P\" [-2 0 -2 2 0 -2 2 0 2 -2 0 2] \"integer indices\" [0 1 2 0 2 3]\n"
+        "Shape \"trianglemesh\" \"point3 P\" [-2 0 -2 2 0 -2 2 3 -2 -2 3 -2] \"integer indices\" [0 1 2 0 2 3]\n"
+        "Shape \"trianglemesh\" \"point3 P\" [-0.7 1 -0.7 0.7 1 -0.7 0.7 1 0.7 -0.7 1 0.7] "
+        "\"integer indices\" [0 1 2 0 2 3]\n"
+        "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [40 40 40]\n"
+        "Shape \"trianglemesh\" \"point3 P\" [-0.2 2 -0.2 -0.2 2 0.2 0.2 2 0.2 0.2 2 -0.2] "
+        "\"integer indices\" [0 1 2 0 2 3]\nAttributeEnd\n";
+    auto render = [&](const std::string& integrator) {
+        SceneOverrides ov;
+        ov.spp = 1;
+        ov.integrator = parseIntegratorSpec(integrator);
+        std::unique_ptr<Scene> s = loadSceneFromString(scene, ov);
+        RenderOptions opt;
+        opt.quiet = true;
+        opt.nThreads = 2;
+        return renderScene(*s, opt);
+    };
+    const std::string vpls = " \"integer vpls\" [4000]";
+    RenderResult ref = render("vpl" + vpls);
+    RenderResult on = render("lightcuts" + vpls);
+    RenderResult off = render("lightcuts" + vpls + " \"bool occlusionculling\" false");
+    EXPECT_GT(on.stats.number("clusters_culled_by_blockers"), 1000);
+    EXPECT_EQ(off.stats.number("clusters_culled_by_blockers"), 0);
+    EXPECT_LT(on.stats.number("shadow_rays"), 0.9 * off.stats.number("shadow_rays"));
+    double relOn = expectPixelsWithinTheirBounds(on, ref, "occlusionculling true");
+    double relOff = expectPixelsWithinTheirBounds(off, ref, "occlusionculling false");
+    RecordProperty("mean_relative_error_off", std::to_string(relOff));
+    RecordProperty("mean_relative_error_on", std::to_string(relOn));
+    RecordProperty("clusters_culled", std::to_string(on.stats.number("clusters_culled_by_blockers")));
+    RecordProperty("shadow_rays_on_over_off",
+                   std::to_string(on.stats.number("shadow_rays") / off.stats.number("shadow_rays")));
 }
 
 // An emitter made of many triangles must not blow the VPL budget (each VPL then picks its triangle by power),

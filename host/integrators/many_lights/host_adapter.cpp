@@ -56,6 +56,15 @@ HostAdapter::HostAdapter(const Scene& scene) : scene_(scene) {
         }
         emitters_.push_back({l.get(), {kind, l->phi()}});
     }
+    if (!scene.hasMedia && !scene.geometry.hasAlpha() && !scene.geometry.hasInstances()) {
+        std::vector<SceneGeometry::TopLevelShape> shapes = scene.geometry.topLevelShapes();
+        for (size_t id = 0; id < shapes.size(); ++id) {
+            auto* mesh = dynamic_cast<const TriangleMesh*>(shapes[id].shape);
+            if (!mesh) continue;
+            blockerMeshes_.resize(shapes.size(), nullptr);
+            blockerMeshes_[id] = mesh;
+        }
+    }
 }
 
 std::optional<EmitterPoint> HostAdapter::sampleEmitterPoint(size_t i, Point2 u) const {
@@ -221,12 +230,33 @@ bool HostAdapter::unoccluded(Ray ray, float tMax) const {
     return false;
 }
 
-bool HostAdapter::visible(const ShadingPoint& sp, const Point3& q) const {
+Ray HostAdapter::shadowRay(const ShadingPoint& sp, const Point3& q) const {
     Ray r;
     r.o = offsetRayOrigin(sp.p, sp.ng, q - sp.p);
     r.d = q - r.o;
     r.time = sp.time;
-    return unoccluded(r, 1 - 1e-4f);
+    return r;
+}
+
+bool HostAdapter::visible(const ShadingPoint& sp, const Point3& q) const {
+    return unoccluded(shadowRay(sp, q), 1 - 1e-4f);
+}
+
+bool HostAdapter::visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
+                                   bool* found) const {
+    *found = false;
+    if (blockerMeshes_.empty()) return visible(sp, q);
+    // The closest hit instead of any hit: the nearest blocker covers the most of the clusters behind it.
+    SceneGeometry::PrimitiveHit hit;
+    if (!scene_.geometry.intersectPrimitive(shadowRay(sp, q), 1 - 1e-4f, &hit)) return true;
+    if (hit.geomID < blockerMeshes_.size() && blockerMeshes_[hit.geomID]) {
+        const TriangleMesh& mesh = *blockerMeshes_[hit.geomID];
+        unsigned v[3];
+        mesh.triangle(hit.primID, v);
+        for (int k = 0; k < 3; ++k) blocker->v[size_t(k)] = mesh.position(v[k]);
+        *found = true;
+    }
+    return false;
 }
 
 bool HostAdapter::visibleToward(const ShadingPoint& sp, const Vec3& w) const {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "host/scene/scene.h"
+#include "host/shapes/triangle_mesh.h"
 #include "integrator/many_light_host.h"
 
 namespace lc {
@@ -26,6 +27,8 @@ class HostAdapter : public ManyLightHost {
 
     bool visible(const ShadingPoint& sp, const Point3& q) const override;
     bool visibleToward(const ShadingPoint& sp, const Vec3& w) const override;
+    bool visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
+                          bool* found) const override;
 
   private:
     struct Emitter {
@@ -33,10 +36,14 @@ class HostAdapter : public ManyLightHost {
         EmitterInfo info;
     };
     bool unoccluded(Ray ray, float tMax) const;
+    Ray shadowRay(const ShadingPoint& sp, const Point3& q) const;
     const Scene& scene_;
     std::vector<Emitter> emitters_;
     float sceneRadius_ = 1;
     Point3 sceneCenter_;
+    // Triangle meshes by Embree geometry ID, for reporting blockers (empty: the scene has media, alpha masks,
+    // instances or motion, where a closest hit need not be an opaque triangle at the ray's time).
+    std::vector<const TriangleMesh*> blockerMeshes_;
 };
 
 }  // namespace lc

@@ -61,6 +61,7 @@ class VPLIntegratorBase : public PixelIntegrator {
   protected:
     struct Counters {
         long long samples = 0, shadingPoints = 0, shadowRays = 0, shadowRaysSkipped = 0, nodesVisited = 0, cutSizeSum = 0;
+        long long clustersCulled = 0;
         std::vector<long long> cutHistogram = std::vector<long long>(12, 0);  // cut sizes by power of two
         char pad[64];
     };
@@ -75,6 +76,7 @@ class VPLIntegratorBase : public PixelIntegrator {
             t.shadowRays += c.shadowRays;
             t.shadowRaysSkipped += c.shadowRaysSkipped;
             t.nodesVisited += c.nodesVisited;
+            t.clustersCulled += c.clustersCulled;
             t.cutSizeSum += c.cutSizeSum;
             for (size_t i = 0; i < t.cutHistogram.size(); ++i) t.cutHistogram[i] += c.cutHistogram[i];
         }
@@ -164,6 +166,7 @@ class LightcutsIntegrator final : public VPLIntegratorBase {
         c.shadowRays += st.shadowRays;
         c.shadowRaysSkipped += st.shadowRaysSkipped;
         c.nodesVisited += st.nodesVisited;
+        c.clustersCulled += st.clustersCulled;
         c.cutSizeSum += st.cutSize;
         int bin = 0;
         while (bin + 1 < int(c.cutHistogram.size()) && (1 << (bin + 1)) <= st.cutSize) ++bin;
@@ -179,6 +182,7 @@ class LightcutsIntegrator final : public VPLIntegratorBase {
         st.set("mean_cut_size", double(t.cutSizeSum) / n);
         st.set("nodes_visited", double(t.nodesVisited));
         st.set("shadow_rays_skipped", double(t.shadowRaysSkipped));
+        st.set("clusters_culled_by_blockers", double(t.clustersCulled));
         st.set("nodes_visited_per_shading_point", double(t.nodesVisited) / n);
         std::vector<double> hist(t.cutHistogram.begin(), t.cutHistogram.end());
         st.setArray("cut_size_histogram_pow2", hist);

@@ -1,0 +1,31 @@
+// Conservative visibility of a whole cluster (an extension of Lightcuts, whose bounds take V^u = 1): when a
+// shadow ray from the shading point p is blocked by an opaque triangle, every light in a box is blocked too if
+// the box lies beyond the triangle's plane and inside the three planes through p and the triangle's edges. The
+// box is convex and so is that region (the triangle's shadow volume from p), so testing the 8 corners
+// suffices. Then the cluster's V is 0: its bound is 0 and it leaves the cut without further rays, exactly as
+// the brute-force sum over its lights would find (each of their rays crosses the triangle).
+//
+// Pure function in double precision with margins, so a "blocked" answer holds for the float rays of the host:
+// - every crossing lies at least kAngularMargin (radians) inside the triangle's edges, as seen from p;
+// - every crossing lies before 1 - kEndMargin of its segment (shadow rays end short of the light by 1e-4 of
+//   the segment), and p lies off the triangle's plane by a relative kPlaneMargin.
+#pragma once
+
+#include <array>
+
+#include "host/core/vecmath.h"
+
+namespace lc {
+
+struct OccluderTriangle {
+    std::array<Point3, 3> v;
+};
+
+constexpr double kAngularMargin = 1e-5;
+constexpr double kEndMargin = 2e-4;
+constexpr double kPlaneMargin = 1e-5;
+
+// True only when every segment from p to a point of `box` crosses the interior of the triangle.
+bool triangleBlocksBox(const Point3& p, const OccluderTriangle& tri, const Bounds3& box);
+
+}  // namespace lc

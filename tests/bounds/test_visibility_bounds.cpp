@@ -1,0 +1,132 @@
+// triangleBlocksBox (bounds/visibility_bounds.h): over 10^6 random configurations (shading point, triangle,
+// box), every "blocked" answer is checked against segments from p to points of the box (corners, edge and face
+// points, random interior points) intersected with the triangle in double precision: 0 violations. The test
+// also asserts that the culling is not vacuous (boxes well inside the shadow volume are found blocked) and
+// covers the degenerate cases: zero-size boxes, p on the triangle's plane, collinear triangles, boxes that
+// straddle the plane or reach outside the triangle's edges.
+#include <gtest/gtest.h>
+
+#include "bounds/visibility_bounds.h"
+#include "tests/bounds/bound_test_util.h"
+
+using namespace lc;
+using namespace lc::bt;
+
+namespace {
+
+// Moller-Trumbore in double: whether the segment p + t (x - p), t in (0, tMax), crosses the closed triangle.
+bool segmentHitsTriangle(D3 p, D3 x, const OccluderTriangle& tri, double tMax) {
+    D3 a(tri.v[0]), b(tri.v[1]), c(tri.v[2]);
+    D3 d = x - p, e1 = b - a, e2 = c - a;
+    D3 h = crossd(d, e2);
+    double det = dotd(e1, h);
+    if (det == 0) return false;
+    double inv = 1 / det;
+    D3 s = p - a;
+    double u = dotd(s, h) * inv;
+    if (u < 0 || u > 1) return false;
+    D3 q = crossd(s, e1);
+    double v = dotd(d, q) * inv;
+    if (v < 0 || u + v > 1) return false;
+    double t = dotd(e2, q) * inv;
+    return t > 0 && t < tMax;
+}
+
+Point3 toPoint(D3 v) { return Point3(float(v.x), float(v.y), float(v.z)); }
+
+// A random configuration: a triangle, p on one side, and a box around a point behind the triangle as seen from
+// p (often fully in its shadow volume, sometimes reaching out of it), with the degenerate cases mixed in.
+struct Config {
+    Point3 p;
+    OccluderTriangle tri;
+    Bounds3 box;
+};
+
+Config randomConfig(TestRng& r) {
+    Config c;
+    double scale = r.logUniform(1e-2, 1e3);
+    D3 center = scale * D3(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1));
+    D3 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = center + (scale * r.uniform(0.05, 1)) * uniformSphere(r);
+    if (r.chance(0.02)) v[2] = v[0] + r.uniform(-2, 2) * (v[1] - v[0]);  // collinear
+    for (int k = 0; k < 3; ++k) c.tri.v[size_t(k)] = toPoint(v[k]);
+    D3 n = crossd(v[1] - v[0], v[2] - v[0]);
+    if (lend(n) == 0) n = D3(0, 0, 1);
+    n = normd(n);
+    // p: off the plane at a random distance, sometimes on it.
+    double w0 = r.u(), w1 = r.u() * (1 - w0);
+    D3 onTri = v[0] + w0 * (v[1] - v[0]) + w1 * (v[2] - v[0]);
+    double dist = r.chance(0.02) ? 0.0 : scale * r.logUniform(1e-3, 10);
+    D3 p = onTri + dist * n + (scale * r.uniform(0, 0.5)) * uniformSphere(r);
+    if (r.chance(0.01)) p = v[0];
+    c.p = toPoint(p);
+    // The box: around a point past the triangle along a ray through it.
+    double b0 = r.u(), b1 = r.u() * (1 - b0);
+    D3 through = v[0] + b0 * (v[1] - v[0]) + b1 * (v[2] - v[0]);
+    D3 boxCenter = p + r.logUniform(1.0001, 20) * (through - p);
+    double half = r.chance(0.05) ? 0.0 : scale * r.logUniform(1e-4, 0.5);
+    D3 ext(half * r.u(), half * r.u(), half * r.u());
+    c.box = Bounds3(toPoint(boxCenter - ext), toPoint(boxCenter + ext));
+    if (r.chance(0.01)) c.box = Bounds3(toPoint(through - ext), toPoint(through + ext));  // straddles the plane
+    return c;
+}
+
+// Points of the box: the 8 corners, edge midpoints, face centres and random interior points.
+std::vector<D3> boxPoints(const Bounds3& b, TestRng& r, int randomCount) {
+    std::vector<D3> pts;
+    D3 lo(b.pMin.x, b.pMin.y, b.pMin.z), hi(b.pMax.x, b.pMax.y, b.pMax.z);
+    for (int i = 0; i < 27; ++i) {
+        double f[3] = {double(i % 3) / 2, double(i / 3 % 3) / 2, double(i / 9) / 2};
+        pts.push_back({lo.x + f[0] * (hi.x - lo.x), lo.y + f[1] * (hi.y - lo.y), lo.z + f[2] * (hi.z - lo.z)});
+    }
+    for (int i = 0; i < randomCount; ++i)
+        pts.push_back({r.uniform(lo.x, hi.x), r.uniform(lo.y, hi.y), r.uniform(lo.z, hi.z)});
+    return pts;
+}
+
+TEST(VisibilityBounds, BlockedBoxesAreBlockedForEveryPoint) {
+    TestRng r(20261219);
+    const int kConfigs = 1000000;
+    int blocked = 0, violations = 0;
+    for (int i = 0; i < kConfigs; ++i) {
+        Config c = randomConfig(r);
+        if (!triangleBlocksBox(c.p, c.tri, c.box)) continue;
+        ++blocked;
+        for (const D3& x : boxPoints(c.box, r, 8))
+            if (!segmentHitsTriangle(D3(c.p.x, c.p.y, c.p.z), x, c.tri, 1 - 1e-4)) {
+                if (violations++ < 5) ADD_FAILURE() << "config " << i << ": a point of a blocked box is visible";
+            }
+    }
+    EXPECT_EQ(violations, 0);
+    // Not vacuous: a good share of the boxes (small ones deep in the shadow volume) are proven blocked.
+    EXPECT_GT(blocked, kConfigs / 5) << blocked << " of " << kConfigs;
+    std::printf("[visibility] %d of %d configurations blocked, %d violations\n", blocked, kConfigs, violations);
+}
+
+TEST(VisibilityBounds, DegenerateInputsAreNeverBlocked) {
+    OccluderTriangle tri{{Point3(-1, -1, 1), Point3(1, -1, 1), Point3(0, 1, 1)}};
+    Point3 p(0, 0, 0);
+    // A point far behind the triangle's middle is blocked; the same with p on the plane, a collinear triangle
+    // or an empty box is not.
+    EXPECT_TRUE(triangleBlocksBox(p, tri, Bounds3(Point3(0, 0, 5))));
+    EXPECT_FALSE(triangleBlocksBox(Point3(0, 0, 1), tri, Bounds3(Point3(0, 0, 5))));
+    OccluderTriangle line{{Point3(-1, 0, 1), Point3(0, 0, 1), Point3(1, 0, 1)}};
+    EXPECT_FALSE(triangleBlocksBox(p, line, Bounds3(Point3(0, 0, 5))));
+    Bounds3 empty;
+    EXPECT_FALSE(triangleBlocksBox(p, tri, empty));
+    // A box that straddles the plane, one in front of it, one reaching out of an edge's plane.
+    EXPECT_FALSE(triangleBlocksBox(p, tri, Bounds3(Point3(-0.1f, -0.1f, 0.9f), Point3(0.1f, 0.1f, 1.1f))));
+    EXPECT_FALSE(triangleBlocksBox(p, tri, Bounds3(Point3(0, 0, 0.5f))));
+    EXPECT_FALSE(triangleBlocksBox(p, tri, Bounds3(Point3(-0.1f, -0.1f, 3), Point3(3, 0.1f, 3.1f))));
+    // Within the end margin: a light just behind the triangle (shadow rays stop 1e-4 short of the light).
+    EXPECT_FALSE(triangleBlocksBox(p, tri, Bounds3(Point3(0, 0, 1.0001f))));
+    EXPECT_TRUE(triangleBlocksBox(p, tri, Bounds3(Point3(0, 0, 1.01f))));
+    // p behind the other face works the same way.
+    EXPECT_TRUE(
+        triangleBlocksBox(Point3(0, 0, 2), tri, Bounds3(Point3(-0.1f, -0.1f, -3), Point3(0.1f, 0.1f, -2))));
+    // Non-finite vertices never block.
+    OccluderTriangle bad{{Point3(-1, -1, 1), Point3(1, -1, 1), Point3(0, kInfinity, 1)}};
+    EXPECT_FALSE(triangleBlocksBox(p, bad, Bounds3(Point3(0, 0, 5))));
+}
+
+}  // namespace
