@@ -1,5 +1,6 @@
 #include "bounds/visibility_bounds.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lc {
@@ -16,38 +17,48 @@ double dot(const D3& a, const D3& b) { return a.x * b.x + a.y * b.y + a.z * b.z;
 double length(const D3& a) { return std::sqrt(dot(a, a)); }
 }  // namespace
 
-bool triangleBlocksBox(const Point3& p, const OccluderTriangle& tri, const Bounds3& box) {
-    if (box.pMin.x > box.pMax.x || box.pMin.y > box.pMax.y || box.pMin.z > box.pMax.z) return false;
+std::optional<ShadowVolume> ShadowVolume::make(const Point3& p, const OccluderTriangle& tri) {
     D3 a = sub(tri.v[0], p), b = sub(tri.v[1], p), c = sub(tri.v[2], p);  // vertices seen from p
     D3 n = cross(sub(tri.v[1], tri.v[0]), sub(tri.v[2], tri.v[0]));
     double nLen = length(n);
-    if (!(nLen > 0) || !std::isfinite(nLen)) return false;  // degenerate triangle
+    if (!(nLen > 0) || !std::isfinite(nLen)) return std::nullopt;  // degenerate or not finite
     // Signed distance of p to the plane; orient n so that p is on its negative side.
     double sp = -dot(n, a) / nLen;
     double reach = std::max({length(a), length(b), length(c)});
-    if (!(std::abs(sp) > kPlaneMargin * reach)) return false;  // p (nearly) on the plane
-    if (sp > 0) n = {-n.x, -n.y, -n.z};
-    sp = std::abs(sp);
-    // Edge planes through p: normals pointing into the triangle's wedge.
+    if (!(std::abs(sp) > kPlaneMargin * reach)) return std::nullopt;  // p (nearly) on the plane
+    double sign = sp > 0 ? -1.0 : 1.0;
+    ShadowVolume v;
+    v.p_[0] = p.x, v.p_[1] = p.y, v.p_[2] = p.z;
+    v.n_[0] = sign * n.x / nLen, v.n_[1] = sign * n.y / nLen, v.n_[2] = sign * n.z / nLen;
+    v.sp_ = std::abs(sp);
+    // Edge planes through p: with the triangle's orientation as seen from p, the interior is on the positive
+    // side of all three.
     D3 e[3] = {cross(a, b), cross(b, c), cross(c, a)};
     double orient = dot(e[0], c) > 0 ? 1.0 : -1.0;
-    double eLen[3];
     for (int k = 0; k < 3; ++k) {
-        e[k] = {orient * e[k].x, orient * e[k].y, orient * e[k].z};
-        eLen[k] = length(e[k]);
-        if (!(eLen[k] > 0)) return false;
+        double len = length(e[k]);
+        if (!(len > 0) || !std::isfinite(len)) return std::nullopt;
+        v.e_[k][0] = orient * e[k].x / len, v.e_[k][1] = orient * e[k].y / len, v.e_[k][2] = orient * e[k].z / len;
     }
+    return v;
+}
+
+bool ShadowVolume::blocksBox(const Bounds3& box) const {
+    if (box.pMin.x > box.pMax.x || box.pMin.y > box.pMax.y || box.pMin.z > box.pMax.z) return false;
+    const double lo[3] = {box.pMin.x - p_[0], box.pMin.y - p_[1], box.pMin.z - p_[2]};
+    const double hi[3] = {box.pMax.x - p_[0], box.pMax.y - p_[1], box.pMax.z - p_[2]};
+    constexpr double kAngular2 = kAngularMargin * kAngularMargin;
     for (int i = 0; i < 8; ++i) {
-        Point3 corner((i & 1) ? box.pMax.x : box.pMin.x, (i & 2) ? box.pMax.y : box.pMin.y,
-                      (i & 4) ? box.pMax.z : box.pMin.z);
-        D3 x = sub(corner, p);
-        double xLen = length(x);
-        if (!(xLen > 0)) return false;
-        // Beyond the plane: distance past it sx, with the crossing at sp / (sp + sx) <= 1 - kEndMargin.
-        double sx = dot(n, x) / nLen - sp;
-        if (!(sx > 0) || !(kEndMargin * sp <= (1 - kEndMargin) * sx)) return false;
-        for (int k = 0; k < 3; ++k)
-            if (!(dot(e[k], x) > kAngularMargin * eLen[k] * xLen)) return false;
+        double x[3] = {(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]};
+        // Beyond the plane by sx, with the crossing at sp / (sp + sx) <= 1 - kEndMargin.
+        double sx = n_[0] * x[0] + n_[1] * x[1] + n_[2] * x[2] - sp_;
+        if (!(sx > 0) || !(kEndMargin * sp_ <= (1 - kEndMargin) * sx)) return false;
+        // Inside each edge plane by at least kAngularMargin radians: d > margin |x| (unit normals).
+        double x2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+        for (int k = 0; k < 3; ++k) {
+            double d = e_[k][0] * x[0] + e_[k][1] * x[1] + e_[k][2] * x[2];
+            if (!(d > 0) || !(d * d > kAngular2 * x2)) return false;
+        }
     }
     return true;
 }

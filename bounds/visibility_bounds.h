@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "host/core/vecmath.h"
 
@@ -25,7 +26,25 @@ constexpr double kAngularMargin = 1e-5;
 constexpr double kEndMargin = 2e-4;
 constexpr double kPlaneMargin = 1e-5;
 
-// True only when every segment from p to a point of `box` crosses the interior of the triangle.
-bool triangleBlocksBox(const Point3& p, const OccluderTriangle& tri, const Bounds3& box);
+// The region an opaque triangle hides from a point p, set up once per (p, triangle) so that the cut can test
+// many boxes against it: 8 corners times 4 dot products each, no square roots.
+class ShadowVolume {
+  public:
+    // nullopt when the triangle is degenerate or not finite, or p lies (nearly) on its plane.
+    static std::optional<ShadowVolume> make(const Point3& p, const OccluderTriangle& tri);
+    // True only when every segment from p to a point of `box` crosses the interior of the triangle.
+    bool blocksBox(const Bounds3& box) const;
+
+  private:
+    double p_[3];
+    double n_[3];     // unit plane normal, p on its negative side
+    double sp_;       // distance from p to the plane
+    double e_[3][3];  // unit normals of the planes through p and each edge, pointing into the volume
+};
+
+inline bool triangleBlocksBox(const Point3& p, const OccluderTriangle& tri, const Bounds3& box) {
+    std::optional<ShadowVolume> v = ShadowVolume::make(p, tri);
+    return v && v->blocksBox(box);
+}
 
 }  // namespace lc

@@ -122,20 +122,22 @@ float clusterErrorBound(const ClusterInfo& c, VPLKind kind, const ShadingPoint& 
 }
 
 namespace {
-constexpr uint32_t kNoLight = 0xffffffffu;
+// What the cut knows of one child of a node: its representative's unshadowed M G and visibility.
+struct ChildRep {
+    RGB mg;                   // M G at unit intensity of the child's representative
+    float v = 0;              // its visibility: 1 or 0 from a shadow ray, or the adaptive test's ratio
+    bool estimatedV = false;  // v is the ratio, not a ray
+    int32_t blocker = -1;     // a triangle that blocked its ray (index into the cut's blockers), or -1
+};
 
-// An inner node of the cut. Its estimate is V * sum over its two children of I_child * MG(child's
-// representative): the unshadowed part from two points of the cluster, the visibility from one shadow ray.
+// An inner node of the cut. Its estimate is the sum over its two children of I_child * M G V(child's
+// representative): two representatives per cluster, each with its own shadow ray (see lightcut.h).
 struct CutNode {
     float bound;
     uint32_t ref;
     uint8_t kind;
-    bool estimatedV;    // v is the adaptive shadow test's ratio, not visLight's own ray
-    float v;            // visibility used for the estimate
-    uint32_t visLight;  // the light whose visibility v is (kNoLight: none was needed)
-    int32_t blocker;    // a triangle that blocks visLight's ray (index into the cut's blockers), or -1
     RGB estimate;
-    RGB mgChild[2];  // M G at unit intensity of each child's representative
+    ChildRep child[2];
     bool operator<(const CutNode& o) const { return bound < o.bound; }
 };
 }  // namespace
@@ -160,10 +162,10 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     auto threshold = [&] { return settings_.maxError * std::max(total.luminance(), absoluteFloor_); };
     // Triangles that blocked this cut's shadow rays: a cluster behind one of them, inside its shadow volume
     // from sp, is occluded as a whole (bounds/visibility_bounds.h) and leaves the cut with bound 0.
-    thread_local std::vector<OccluderTriangle> blockers;
+    thread_local std::vector<ShadowVolume> blockers;
     blockers.clear();
     auto blocks = [&](int32_t blocker, const Bounds3& box) {
-        return blocker >= 0 && triangleBlocksBox(sp.p, blockers[size_t(blocker)], box);
+        return blocker >= 0 && blockers[size_t(blocker)].blocksBox(box);
     };
     // M G of a light at unit intensity: dividing an estimate by the light's intensity would zero every channel
     // the light lacks for the whole cluster (found by the stress suite).
@@ -174,29 +176,31 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         unit.intensity = RGB(1.f);
         return vplUnshadowed(unit, sp, minDist2);
     };
-    // The visibility of `light` (one shadow ray, or the ratio); `limit` bounds what depends on it.
+    // The visibility of `light` (one shadow ray, or the ratio); `limit` bounds what depends on it. With
+    // `wantBlocker`, a triangle that blocks the ray is kept in `blockers` (index in lastBlocker).
     bool lastEstimated = false;
-    int32_t lastBlocker = -1;  // the triangle that blocked the last ray, when the host reported one
-    auto visibility = [&](uint32_t light, float limit, bool leaf) {
+    int32_t lastBlocker = -1;
+    auto visibility = [&](uint32_t light, float limit, bool wantBlocker) {
         lastEstimated = false;
         lastBlocker = -1;
         if (settings_.adaptiveShadow > 0 && st.shadowRays >= kMinTested &&
             limit <= settings_.adaptiveShadow * threshold()) {
             st.shadowRaysSkipped++;
             lastEstimated = true;
-            if (leaf) skippedLeafBound += limit;
             return float(visibleRays) / float(st.shadowRays);
         }
         st.shadowRays++;
         const VPL& v = vpls_.lights[light];
         bool visible;
-        if (!leaf && settings_.occlusionCulling && v.kind != VPLKind::Directional) {
+        if (wantBlocker && settings_.occlusionCulling && v.kind != VPLKind::Directional) {
             bool found = false;
             OccluderTriangle tri;
             visible = host_.visibleOrBlocker(sp, v.p, &tri, &found);
-            if (found) {
+            std::optional<ShadowVolume> volume;
+            if (found) volume = ShadowVolume::make(sp.p, tri);
+            if (volume) {
                 lastBlocker = int32_t(blockers.size());
-                blockers.push_back(tri);
+                blockers.push_back(*volume);
             }
         } else {
             visible = vplVisible(v, sp, host_);
@@ -204,82 +208,84 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         visibleRays += visible;
         return visible ? 1.f : 0.f;
     };
-    auto repOf = [&](const LightTree& tree, uint32_t ref) {
-        return isLeaf(ref) ? leafLight(ref) : tree.node(ref).representative;
+    // M G and V of a child's representative. A child behind `knownBlocker` (its parent's representative's
+    // blocker) needs no ray; an inner child's ray reports its blocker for the culling of its subtree.
+    auto evalChild = [&](uint32_t light, const RGB& intensity, const Bounds3& box, bool leafChild, float limit,
+                         int32_t knownBlocker) {
+        ChildRep c;
+        c.mg = unitMG(light);
+        if ((c.mg * intensity).isBlack()) return c;  // contributes nothing: no ray
+        if (blocks(knownBlocker, box)) {
+            c.blocker = knownBlocker;
+            return c;
+        }
+        c.v = visibility(light, limit, !leafChild);
+        c.estimatedV = lastEstimated;
+        c.blocker = lastBlocker;
+        return c;
     };
-    // A node entering the cut, with the M G of its representative when the parent knows it. The child whose
-    // visibility light is its parent's reuses the parent's ray, except a leaf whose parent only had the
-    // estimated visibility: a leaf's estimate must be its own (its error bound is 0).
-    auto consider = [&](uint32_t ref, VPLKind kind, const LightTree& tree, const CutNode* parent,
-                        const RGB* knownMG) {
+    // A node entering the cut; `known` is what its parent found for its representative (null for a root).
+    auto consider = [&](uint32_t ref, VPLKind kind, const LightTree& tree, const ChildRep* known) {
         st.nodesVisited++;
         if (isLeaf(ref)) {
             uint32_t light = leafLight(ref);
             const VPL& v = vpls_.lights[light];
-            RGB mg = knownMG ? *knownMG : unitMG(light);
-            if (mg.isBlack() || v.intensity.isBlack()) {
-                st.cutSize++;
-                return;
-            }
-            RGB unshadowed = mg * v.intensity;
-            float vis;
-            if (parent && light == parent->visLight && !parent->estimatedV) {
-                vis = parent->v;
-            } else if (parent && blocks(parent->blocker, Bounds3(v.p))) {
-                st.clustersCulled++;  // behind the triangle that blocked the parent's ray: no ray needed
-                vis = 0;
-            } else {
-                vis = visibility(light, unshadowed.luminance(), true);
+            ChildRep c = known ? *known : evalChild(light, v.intensity, Bounds3(v.p), true, kInfinity, -1);
+            RGB unshadowed = c.mg * v.intensity;
+            float vis = c.v;
+            if (c.estimatedV) {
+                // A leaf's estimate must be its own (its error bound is 0): its ray, or the ratio counted in
+                // the error bound.
+                vis = visibility(light, unshadowed.luminance(), false);
+                if (lastEstimated) skippedLeafBound += unshadowed.luminance();
             }
             total += unshadowed * vis;
             st.cutSize++;
             return;
         }
         const LightTreeNode& node = tree.node(ref);
-        ClusterInfo c{node.box, node.intensity, {node.coneAxis, node.coneCos}, node.representative};
-        float bound = clusterErrorBound(c, kind, sp, minDist2);
+        // The children's records are needed below, after the bound: start loading them now (they are the
+        // cut's cache misses: trees and VPLs are megabytes, visited in no memory order).
+        for (uint32_t child : node.child)
+            __builtin_prefetch(isLeaf(child) ? static_cast<const void*>(&vpls_.lights[leafLight(child)])
+                                             : static_cast<const void*>(&tree.node(child)));
+        ClusterInfo info{node.box, node.intensity, {node.coneAxis, node.coneCos}, node.representative};
+        float bound = clusterErrorBound(info, kind, sp, minDist2);
         if (bound == 0) return;  // no light of the cluster reaches sp: dropped without a ray
-        if (parent && blocks(parent->blocker, node.box)) {
+        int32_t knownBlocker = known ? known->blocker : -1;
+        if (blocks(knownBlocker, node.box)) {
             st.clustersCulled++;
             return;
         }
-        CutNode n{bound, ref, uint8_t(kind), false, 0.f, kNoLight, -1, RGB(0.f), {RGB(0.f), RGB(0.f)}};
-        RGB unshadowed(0.f);
-        uint32_t best = kNoLight;
+        CutNode n{bound, ref, uint8_t(kind), RGB(0.f), {}};
+        float nodeLum = node.intensity.luminance();
         for (int k = 0; k < 2; ++k) {
-            uint32_t rep = repOf(tree, node.child[k]);
-            n.mgChild[k] = knownMG && rep == node.representative ? *knownMG : unitMG(rep);
-            RGB childIntensity =
-                isLeaf(node.child[k]) ? vpls_.lights[rep].intensity : tree.node(node.child[k]).intensity;
-            RGB part = n.mgChild[k] * childIntensity;
-            unshadowed += part;
-            // Visibility from the node's representative, or the other child's when the representative's
-            // unshadowed contribution is 0 (behind the surface: its ray would say nothing about the cluster).
-            if (!part.isBlack() && (best == kNoLight || rep == node.representative)) best = rep;
-        }
-        if (best != kNoLight) {
-            n.visLight = best;
-            if (parent && best == parent->visLight) {
-                n.v = parent->v;
-                n.estimatedV = parent->estimatedV;
-                n.blocker = parent->blocker;
+            uint32_t child = node.child[k];
+            bool leafChild = isLeaf(child);
+            uint32_t rep = leafChild ? leafLight(child) : tree.node(child).representative;
+            RGB intensity = leafChild ? vpls_.lights[rep].intensity : tree.node(child).intensity;
+            if (known && rep == node.representative) {
+                n.child[k] = *known;
             } else {
-                n.v = visibility(best, bound, false);
-                n.estimatedV = lastEstimated;
-                n.blocker = lastBlocker;
-                if (blocks(n.blocker, node.box)) {
+                // The child can contribute at most the node's bound times its share of the intensity.
+                float lum = std::max(0.f, intensity.luminance());
+                float limit = nodeLum > 0 ? bound * std::min(1.f, lum / nodeLum) : bound;
+                Bounds3 box = leafChild ? Bounds3(vpls_.lights[rep].p) : tree.node(child).box;
+                n.child[k] = evalChild(rep, intensity, box, leafChild, limit, knownBlocker);
+                // A new blocker that hides the whole cluster: it leaves the cut.
+                if (n.child[k].blocker != knownBlocker && blocks(n.child[k].blocker, node.box)) {
                     st.clustersCulled++;
                     return;
                 }
             }
-            n.estimate = unshadowed * n.v;
+            n.estimate += n.child[k].mg * intensity * n.child[k].v;
         }
         total += n.estimate;
         push(n);
     };
     for (int k = 0; k < kVPLKindCount; ++k) {
         const LightTree& t = forest_.trees[size_t(k)];
-        if (!t.empty()) consider(t.root(), VPLKind(k), t, nullptr, nullptr);
+        if (!t.empty()) consider(t.root(), VPLKind(k), t, nullptr);
     }
     while (!heap.empty()) {
         const CutNode& top = heap.front();
@@ -290,7 +296,7 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         total -= n.estimate;
         const LightTree& t = forest_.trees[n.kind];
         const LightTreeNode& node = t.node(n.ref);
-        for (int k = 0; k < 2; ++k) consider(node.child[k], VPLKind(n.kind), t, &n, &n.mgChild[k]);
+        for (int k = 0; k < 2; ++k) consider(node.child[k], VPLKind(n.kind), t, &n.child[k]);
     }
     st.cutSize += int(heap.size());
     st.errorBound = skippedLeafBound;

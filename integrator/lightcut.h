@@ -21,12 +21,12 @@
 // | occlusion-    | bool    | true     | a cluster wholly inside the shadow volume of a triangle that blocked |
 // | culling       |         |          | one of the cut's rays is occluded: V = 0, bound 0, no more rays      |
 //
-// A cluster's estimate is V(representative) * sum over its two children of I_child * M G(child's
-// representative): the paper's M G V I_C with the unshadowed part taken at two points of the cluster (less
-// bias from the convexity of 1/d^2 and of the clipped cosines over a large cluster), for one more M G
-// evaluation per node. It stays within [0, bound], so the error bound holds as in the paper. On 128x128
-// whole images (100k VPLs, maxerror 0.02) it moved the Cornell box from 82.5% to 95.8% of pixels within 2% of
-// vpl (docs/lightcuts.md).
+// A cluster's estimate is the sum over its two children of I_child * M G V(child's representative), one
+// shadow ray per child: the paper's M G V I_C taken at two points of the cluster (Walter et al. 2005 use one).
+// The node's own representative is one of the two, so its parent's ray is reused and a refinement still casts
+// one new ray per inner child. The estimate stays within [0, bound], so the error bound holds as in the
+// paper. On 128x128 whole images (100k VPLs, maxerror 0.02) it put 98.8% of the Cornell box's pixels within
+// 2% of vpl, against 82.5% with one representative (docs/lightcuts.md).
 #pragma once
 
 #include <array>
