@@ -128,6 +128,7 @@ struct ChildRep {
     float v = 0;              // its visibility: 1 or 0 from a shadow ray, or the adaptive test's ratio
     bool estimatedV = false;  // v is the ratio, not a ray
     int32_t blocker = -1;     // a triangle that blocked its ray (index into the cut's blockers), or -1
+    bool hidden = false;      // the child's whole box lies in a blocker's shadow volume: V = 0 for all its lights
 };
 
 // An inner node of the cut. Its estimate is the sum over its two children of I_child * M G V(child's
@@ -217,11 +218,13 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         if ((c.mg * intensity).isBlack()) return c;  // contributes nothing: no ray
         if (blocks(knownBlocker, box)) {
             c.blocker = knownBlocker;
+            c.hidden = true;
             return c;
         }
         c.v = visibility(light, limit, !leafChild);
         c.estimatedV = lastEstimated;
         c.blocker = lastBlocker;
+        c.hidden = !leafChild && blocks(c.blocker, box);
         return c;
     };
     // A node entering the cut; `known` is what its parent found for its representative (null for a root).
@@ -241,6 +244,10 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             }
             total += unshadowed * vis;
             st.cutSize++;
+            return;
+        }
+        if (known && known->hidden) {  // proven occluded when its parent was evaluated
+            st.clustersCulled++;
             return;
         }
         const LightTreeNode& node = tree.node(ref);
@@ -266,6 +273,7 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             RGB intensity = leafChild ? vpls_.lights[rep].intensity : tree.node(child).intensity;
             if (known && rep == node.representative) {
                 n.child[k] = *known;
+                n.child[k].hidden = !leafChild && blocks(knownBlocker, tree.node(child).box);
             } else {
                 // The child can contribute at most the node's bound times its share of the intensity.
                 float lum = std::max(0.f, intensity.luminance());
@@ -279,6 +287,10 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
                 }
             }
             n.estimate += n.child[k].mg * intensity * n.child[k].v;
+        }
+        if (n.child[0].hidden && n.child[1].hidden) {  // both halves proven occluded, by different blockers
+            st.clustersCulled++;
+            return;
         }
         total += n.estimate;
         push(n);
