@@ -4,7 +4,7 @@
     python3 bench/lightcuts_whole_image.py [--quick] [--lcrender PATH] [--reuse] [--no-venv]
 
 bench/lightcuts_bench.py compares lightcuts with vpl on 96x96 crops, since vpl over the whole image costs 12-16
-minutes per scene. This script pays that once: vpl and lightcuts (maxerror 0.02, 0.015 and 0.01) on every pixel of
+minutes per scene. This script pays that once: vpl and lightcuts (maxerror 0.02, 0.015, 0.01) on every pixel of
 the Cornell box and killeroo-simple at 512x512 with 100k VPLs, so the speed-up includes what a real render
 amortizes (VPL generation, tree build, pre-pass) and the accuracy covers every pixel. A direct-light-only path
 render (maxdepth 1) splits the pixels into those that receive no direct light (umbra: lit by VPLs of indirect light

@@ -69,10 +69,8 @@ TEST(LightcutsVsVPL, CoatedConductorPixelsWithinTheirErrorBoundOfBruteForce) {
     expectWithinBoundsOfBruteForce("scenes/killeroos/killeroo-coated-gold.pbrt", 48);
 }
 
-// Occlusion culling: a floor under a small light with a large opaque square in between. Clusters of the light
-// behind the square are proven occluded without further rays (clusters_culled_by_blockers > 0, fewer shadow
-// rays than with "bool occlusionculling" false), and both renders stay within their error bounds of vpl.
-TEST(LightcutsVsVPL, OcclusionCullingIsExactAndSavesRays) {
+// A floor and a back wall under a small light, with a large square in between (`blockerParams` added to it).
+static RenderResult renderOccluderScene(const std::string& integrator, const std::string& blockerParams) {
     std::string scene =
         "Film \"rgb\" \"integer xresolution\" [32] \"integer yresolution\" [32]\n"
         "LookAt 0 3 3  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" [50]\nWorldBegin\n"
@@ -80,24 +78,29 @@ TEST(LightcutsVsVPL, OcclusionCullingIsExactAndSavesRays) {
         "Shape \"trianglemesh\" \"point3 P\" [-2 0 -2 2 0 -2 2 0 2 -2 0 2] \"integer indices\" [0 1 2 0 2 3]\n"
         "Shape \"trianglemesh\" \"point3 P\" [-2 0 -2 2 0 -2 2 3 -2 -2 3 -2] \"integer indices\" [0 1 2 0 2 3]\n"
         "Shape \"trianglemesh\" \"point3 P\" [-0.7 1 -0.7 0.7 1 -0.7 0.7 1 0.7 -0.7 1 0.7] "
-        "\"integer indices\" [0 1 2 0 2 3]\n"
-        "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [40 40 40]\n"
+        "\"integer indices\" [0 1 2 0 2 3] " +
+        blockerParams +
+        "\nAttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [40 40 40]\n"
         "Shape \"trianglemesh\" \"point3 P\" [-0.2 2 -0.2 -0.2 2 0.2 0.2 2 0.2 0.2 2 -0.2] "
         "\"integer indices\" [0 1 2 0 2 3]\nAttributeEnd\n";
-    auto render = [&](const std::string& integrator) {
-        SceneOverrides ov;
-        ov.spp = 1;
-        ov.integrator = parseIntegratorSpec(integrator);
-        std::unique_ptr<Scene> s = loadSceneFromString(scene, ov);
-        RenderOptions opt;
-        opt.quiet = true;
-        opt.nThreads = 2;
-        return renderScene(*s, opt);
-    };
+    SceneOverrides ov;
+    ov.spp = 1;
+    ov.integrator = parseIntegratorSpec(integrator);
+    std::unique_ptr<Scene> s = loadSceneFromString(scene, ov);
+    RenderOptions opt;
+    opt.quiet = true;
+    opt.nThreads = 2;
+    return renderScene(*s, opt);
+}
+
+// Occlusion culling: clusters of the light behind the square are proven occluded without further rays
+// (clusters_culled_by_blockers > 0, fewer shadow rays than with "bool occlusionculling" false), and both renders
+// stay within their error bounds of vpl.
+TEST(LightcutsVsVPL, OcclusionCullingIsExactAndSavesRays) {
     const std::string vpls = " \"integer vpls\" [4000]";
-    RenderResult ref = render("vpl" + vpls);
-    RenderResult on = render("lightcuts" + vpls);
-    RenderResult off = render("lightcuts" + vpls + " \"bool occlusionculling\" false");
+    RenderResult ref = renderOccluderScene("vpl" + vpls, "");
+    RenderResult on = renderOccluderScene("lightcuts" + vpls, "");
+    RenderResult off = renderOccluderScene("lightcuts" + vpls + " \"bool occlusionculling\" false", "");
     EXPECT_GT(on.stats.number("clusters_culled_by_blockers"), 1000);
     EXPECT_EQ(off.stats.number("clusters_culled_by_blockers"), 0);
     EXPECT_LT(on.stats.number("shadow_rays"), 0.9 * off.stats.number("shadow_rays"));
@@ -108,6 +111,19 @@ TEST(LightcutsVsVPL, OcclusionCullingIsExactAndSavesRays) {
     RecordProperty("clusters_culled", std::to_string(on.stats.number("clusters_culled_by_blockers")));
     RecordProperty("shadow_rays_on_over_off",
                    std::to_string(on.stats.number("shadow_rays") / off.stats.number("shadow_rays")));
+}
+
+// A blocker with an alpha mask is not opaque: the host reports no blockers in such a scene, nothing is culled,
+// and the light through the fully transparent square reaches the floor as in vpl.
+TEST(LightcutsVsVPL, OcclusionCullingIgnoresAlphaMaskedBlockers) {
+    const std::string vpls = " \"integer vpls\" [4000]";
+    RenderResult ref = renderOccluderScene("vpl" + vpls, "\"float alpha\" [0]");
+    RenderResult lc = renderOccluderScene("lightcuts" + vpls, "\"float alpha\" [0]");
+    RenderResult solid = renderOccluderScene("vpl" + vpls, "");
+    EXPECT_EQ(lc.stats.number("clusters_culled_by_blockers"), 0);
+    expectPixelsWithinTheirBounds(lc, ref, "alpha 0 blocker");
+    // The transparent square lets more light through than the solid one (the test sees the difference).
+    EXPECT_GT(test::meanRGB(lc.image).g, 1.2f * test::meanRGB(solid.image).g);
 }
 
 // An emitter made of many triangles must not blow the VPL budget (each VPL then picks its triangle by power),
