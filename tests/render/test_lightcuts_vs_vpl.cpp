@@ -7,16 +7,24 @@
 
 using namespace lc;
 
-static RenderResult renderAt(const std::string& file, int resolution, const std::string& integrator) {
+static SceneOverrides withIntegrator(const std::string& integrator, int spp = 1) {
     SceneOverrides ov;
-    ov.xResolution = ov.yResolution = resolution;
-    ov.spp = 1;
+    ov.spp = spp;
     ov.integrator = parseIntegratorSpec(integrator);
-    std::unique_ptr<Scene> scene = loadScene(file, ov);
+    return ov;
+}
+
+static RenderResult renderQuietly(Scene& scene) {
     RenderOptions opt;
     opt.quiet = true;
     opt.nThreads = 2;
-    return renderScene(*scene, opt);
+    return renderScene(scene, opt);
+}
+
+static RenderResult renderAt(const std::string& file, int resolution, const std::string& integrator) {
+    SceneOverrides ov = withIntegrator(integrator);
+    ov.xResolution = ov.yResolution = resolution;
+    return renderQuietly(*loadScene(file, ov));
 }
 
 // Every pixel of lc differs from ref by at most its lightcuts.errorbound AOV (up to float rounding); returns the
@@ -83,14 +91,7 @@ static RenderResult renderOccluderScene(const std::string& integrator, const std
         "\nAttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [40 40 40]\n"
         "Shape \"trianglemesh\" \"point3 P\" [-0.2 2 -0.2 -0.2 2 0.2 0.2 2 0.2 0.2 2 -0.2] "
         "\"integer indices\" [0 1 2 0 2 3]\nAttributeEnd\n";
-    SceneOverrides ov;
-    ov.spp = 1;
-    ov.integrator = parseIntegratorSpec(integrator);
-    std::unique_ptr<Scene> s = loadSceneFromString(scene, ov);
-    RenderOptions opt;
-    opt.quiet = true;
-    opt.nThreads = 2;
-    return renderScene(*s, opt);
+    return renderQuietly(*loadSceneFromString(scene, withIntegrator(integrator)));
 }
 
 // Occlusion culling: clusters of the light behind the square are proven occluded without further rays
@@ -150,14 +151,7 @@ TEST(VPLGeneration, ManyTriangleEmittersKeepTheBudgetAndTheEnergy) {
                         "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [4 4 4]\n" +
                         mesh + "] " + idx + "]\nAttributeEnd\n";
     auto render = [&](const std::string& integrator, int spp) {
-        SceneOverrides ov;
-        ov.spp = spp;
-        ov.integrator = parseIntegratorSpec(integrator);
-        std::unique_ptr<Scene> s = loadSceneFromString(scene, ov);
-        RenderOptions opt;
-        opt.quiet = true;
-        opt.nThreads = 2;
-        return renderScene(*s, opt);
+        return renderQuietly(*loadSceneFromString(scene, withIntegrator(integrator, spp)));
     };
     RenderResult v = render("vpl \"integer vpls\" [2000] \"integer maxdepth\" [1]", 1);
     RenderResult p = render("path \"integer maxdepth\" [1]", 256);
