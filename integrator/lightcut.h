@@ -57,7 +57,7 @@ struct CutStats {
     int cutSize = 0;        // nodes in the final cut
     int shadowRays = 0;     // visibility queries cast
     int shadowRaysSkipped = 0;  // representatives given the visibility ratio instead (adaptiveshadow)
-    int nodesVisited = 0;   // nodes whose bound was computed
+    int nodesVisited = 0;   // nodes and leaves the cut evaluated (culled ones included)
     int clustersCulled = 0;  // clusters (or lights) found wholly behind a blocking triangle: V = 0, no ray
     float errorBound = 0;   // sum of the final cut's error bounds (luminance)
     float estimate = 0;     // luminance of the result
