@@ -26,6 +26,9 @@ inline V3d operator-(const V3d& a) { return {-a.x, -a.y, -a.z}; }
 inline V3d operator*(double s, const V3d& a) { return {s * a.x, s * a.y, s * a.z}; }
 inline double dot(const V3d& a, const V3d& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline double length(const V3d& a) { return std::sqrt(dot(a, a)); }
+inline V3d cross(const V3d& a, const V3d& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
 inline V3d normalize(const V3d& a) {
     double l = length(a);
     return l > 0 ? (1 / l) * a : V3d();

@@ -111,10 +111,7 @@ MappedBox::MappedBox(const Box3d& b, const V3d& r0, const V3d& r1, const V3d& r2
     }
     // M^-1 = adj(M) / det(M); its rows are the cross products of M's columns.
     V3d c0(r0.x, r1.x, r2.x), c1(r0.y, r1.y, r2.y), c2(r0.z, r1.z, r2.z);
-    auto crossd = [](const V3d& u, const V3d& v) {
-        return V3d(u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x);
-    };
-    V3d a0 = crossd(c1, c2), a1 = crossd(c2, c0), a2 = crossd(c0, c1);
+    V3d a0 = cross(c1, c2), a1 = cross(c2, c0), a2 = cross(c0, c1);
     double det = dot(c0, a0);
     inv[0] = (1 / det) * a0;
     inv[1] = (1 / det) * a1;

@@ -3,23 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bounds/direction_math.h"
+
 namespace lc {
 
+using bdetail::V3d;
+
 namespace {
-struct D3 {
-    double x, y, z;
-};
-D3 sub(const Point3& a, const Point3& b) { return {double(a.x) - b.x, double(a.y) - b.y, double(a.z) - b.z}; }
-D3 cross(const D3& a, const D3& b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(const D3& a, const D3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-double length(const D3& a) { return std::sqrt(dot(a, a)); }
+V3d sub(const Point3& a, const Point3& b) { return V3d(a) - V3d(b); }
 }  // namespace
 
 std::optional<ShadowVolume> ShadowVolume::make(const Point3& p, const OccluderTriangle& tri) {
-    D3 a = sub(tri.v[0], p), b = sub(tri.v[1], p), c = sub(tri.v[2], p);  // vertices seen from p
-    D3 n = cross(sub(tri.v[1], tri.v[0]), sub(tri.v[2], tri.v[0]));
+    V3d a = sub(tri.v[0], p), b = sub(tri.v[1], p), c = sub(tri.v[2], p);  // vertices seen from p
+    V3d n = cross(sub(tri.v[1], tri.v[0]), sub(tri.v[2], tri.v[0]));
     double nLen = length(n);
     if (!(nLen > 0) || !std::isfinite(nLen)) return std::nullopt;  // degenerate or not finite
     // Signed distance of p to the plane; orient n so that p is on its negative side.
@@ -33,7 +29,7 @@ std::optional<ShadowVolume> ShadowVolume::make(const Point3& p, const OccluderTr
     v.sp_ = std::abs(sp);
     // Edge planes through p: with the triangle's orientation as seen from p, the interior is on the positive
     // side of all three.
-    D3 e[3] = {cross(a, b), cross(b, c), cross(c, a)};
+    V3d e[3] = {cross(a, b), cross(b, c), cross(c, a)};
     double orient = dot(e[0], c) > 0 ? 1.0 : -1.0;
     for (int k = 0; k < 3; ++k) {
         double len = length(e[k]);

@@ -269,16 +269,17 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         for (int k = 0; k < 2; ++k) {
             uint32_t child = node.child[k];
             bool leafChild = isLeaf(child);
-            uint32_t rep = leafChild ? leafLight(child) : tree.node(child).representative;
-            RGB intensity = leafChild ? vpls_.lights[rep].intensity : tree.node(child).intensity;
+            const LightTreeNode* inner = leafChild ? nullptr : &tree.node(child);
+            uint32_t rep = inner ? inner->representative : leafLight(child);
+            RGB intensity = inner ? inner->intensity : vpls_.lights[rep].intensity;
             if (known && rep == node.representative) {
                 n.child[k] = *known;
-                n.child[k].hidden = !leafChild && blocks(knownBlocker, tree.node(child).box);
+                n.child[k].hidden = inner && blocks(knownBlocker, inner->box);
             } else {
                 // The child can contribute at most the node's bound times its share of the intensity.
                 float lum = std::max(0.f, intensity.luminance());
                 float limit = nodeLum > 0 ? bound * std::min(1.f, lum / nodeLum) : bound;
-                Bounds3 box = leafChild ? Bounds3(vpls_.lights[rep].p) : tree.node(child).box;
+                Bounds3 box = inner ? inner->box : Bounds3(vpls_.lights[rep].p);
                 n.child[k] = evalChild(rep, intensity, box, leafChild, limit, knownBlocker);
                 // A new blocker that hides the whole cluster: it leaves the cut.
                 if (n.child[k].blocker != knownBlocker && blocks(n.child[k].blocker, node.box)) {
