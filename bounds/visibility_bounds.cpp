@@ -59,4 +59,26 @@ bool ShadowVolume::blocksBox(const Bounds3& box) const {
     return true;
 }
 
+bool ShadowVolume::blocksDirections(const Vec3& axis, float cosHalfAngle) const {
+    V3d u(axis);
+    double len = length(u);
+    if (!(len > 0) || !std::isfinite(len) || !(cosHalfAngle > 0)) return false;
+    u = (1 / len) * u;
+    // cos and sin of the half-angle plus the margin, by the angle-sum formulas (no trigonometric calls).
+    double c = std::min(1.0, double(cosHalfAngle)), s = std::sqrt(1 - c * c);
+    static const double cm = std::cos(kDirectionMargin), sm = std::sin(kDirectionMargin);
+    double ct = c * cm - s * sm, st = s * cm + c * sm;
+    // The smallest m . w over the unit directions w of the cone is cos(angle(m, u) + theta); when that sum
+    // exceeds 90 degrees the expression below is <= 0, so the test fails as it should.
+    auto insidePlane = [&](const double* m, double margin) {
+        double d = m[0] * u.x + m[1] * u.y + m[2] * u.z;
+        return d * ct - std::sqrt(std::max(0.0, 1 - d * d)) * st > margin;
+    };
+    // Toward the plane (implied by the edge planes for p off the plane; checked for safety), then the edges.
+    if (!insidePlane(n_, 0)) return false;
+    for (const double* e : e_)
+        if (!insidePlane(e, kAngularMargin)) return false;
+    return true;
+}
+
 }  // namespace lc

@@ -3,7 +3,8 @@
 // the box lies beyond the triangle's plane and inside the three planes through p and the triangle's edges. The
 // box is convex and so is that region (the triangle's shadow volume from p), so testing the 8 corners
 // suffices. Then the cluster's V is 0: its bound is 0 and it leaves the cut without further rays, exactly as
-// the brute-force sum over its lights would find (each of their rays crosses the triangle).
+// the brute-force sum over its lights would find (each of their rays crosses the triangle). Directional
+// lights' rays go to infinity: a cone of their directions is hidden when it lies inside the three edge planes.
 //
 // Pure function in double precision with margins, so a "blocked" answer holds for the float rays of the host:
 // - every crossing lies at least kAngularMargin (radians) inside the triangle's edges, as seen from p;
@@ -25,6 +26,9 @@ struct OccluderTriangle {
 constexpr double kAngularMargin = 1e-5;
 constexpr double kEndMargin = 2e-4;
 constexpr double kPlaneMargin = 1e-5;
+// Widening (radians) of a cluster's cone of directions: covers the float rounding of the tree's cone and of
+// the rays' unit directions, both of order 1e-7.
+constexpr double kDirectionMargin = 1e-5;
 
 // The region an opaque triangle hides from a point p, set up once per (p, triangle) so that the cut can test
 // many boxes against it: 8 corners times 4 dot products each, no square roots.
@@ -34,6 +38,11 @@ class ShadowVolume {
     static std::optional<ShadowVolume> make(const Point3& p, const OccluderTriangle& tri);
     // True only when every segment from p to a point of `box` crosses the interior of the triangle.
     bool blocksBox(const Bounds3& box) const;
+    // True only when every ray from p along a direction within `cone` (toward the lights: the shadow rays of
+    // directional lights, which go to infinity) crosses the interior of the triangle. The rays are infinite,
+    // so only the three edge planes matter: the cone, widened by kDirectionMargin, must lie inside each of
+    // them by kAngularMargin. A cone of half-angle >= 90 degrees never fits.
+    bool blocksDirections(const Vec3& axis, float cosHalfAngle) const;
 
   private:
     double p_[3];
@@ -41,6 +50,12 @@ class ShadowVolume {
     double sp_;       // distance from p to the plane
     double e_[3][3];  // unit normals of the planes through p and each edge, pointing into the volume
 };
+
+inline bool triangleBlocksDirections(const Point3& p, const OccluderTriangle& tri, const Vec3& axis,
+                                     float cosHalfAngle) {
+    std::optional<ShadowVolume> v = ShadowVolume::make(p, tri);
+    return v && v->blocksDirections(axis, cosHalfAngle);
+}
 
 inline bool triangleBlocksBox(const Point3& p, const OccluderTriangle& tri, const Bounds3& box) {
     std::optional<ShadowVolume> v = ShadowVolume::make(p, tri);

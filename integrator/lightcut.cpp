@@ -165,8 +165,15 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     // from sp, is occluded as a whole (bounds/visibility_bounds.h) and leaves the cut with bound 0.
     thread_local std::vector<ShadowVolume> blockers;
     blockers.clear();
-    auto blocks = [&](int32_t blocker, const Bounds3& box) {
-        return blocker >= 0 && blockers[size_t(blocker)].blocksBox(box);
+    // Whether a blocker hides a tree node (or, with node null, one light): its box of positions, or for
+    // directional lights its cone of directions toward the lights (the negated travel directions).
+    auto blocks = [&](int32_t blocker, VPLKind kind, const LightTreeNode* node, uint32_t light) {
+        if (blocker < 0) return false;
+        const ShadowVolume& volume = blockers[size_t(blocker)];
+        if (kind == VPLKind::Directional)
+            return node ? volume.blocksDirections(-node->coneAxis, node->coneCos)
+                        : volume.blocksDirections(-vpls_.lights[light].n, 1.f);
+        return volume.blocksBox(node ? node->box : Bounds3(vpls_.lights[light].p));
     };
     // M G of a light at unit intensity: dividing an estimate by the light's intensity would zero every channel
     // the light lacks for the whole cluster (found by the stress suite).
@@ -193,10 +200,11 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         st.shadowRays++;
         const VPL& v = vpls_.lights[light];
         bool visible;
-        if (wantBlocker && settings_.occlusionCulling && v.kind != VPLKind::Directional) {
+        if (wantBlocker && settings_.occlusionCulling) {
             bool found = false;
             OccluderTriangle tri;
-            visible = host_.visibleOrBlocker(sp, v.p, &tri, &found);
+            visible = v.kind == VPLKind::Directional ? host_.visibleTowardOrBlocker(sp, -v.n, &tri, &found)
+                                                     : host_.visibleOrBlocker(sp, v.p, &tri, &found);
             std::optional<ShadowVolume> volume;
             if (found) volume = ShadowVolume::make(sp.p, tri);
             if (volume) {
@@ -209,22 +217,23 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         visibleRays += visible;
         return visible ? 1.f : 0.f;
     };
-    // M G and V of a child's representative. A child behind `knownBlocker` (its parent's representative's
-    // blocker) needs no ray; an inner child's ray reports its blocker for the culling of its subtree.
-    auto evalChild = [&](uint32_t light, const RGB& intensity, const Bounds3& box, bool leafChild, float limit,
-                         int32_t knownBlocker) {
+    // M G and V of a child's representative `light`; `inner` is the child's node (null for a leaf). A child
+    // behind `knownBlocker` (its parent's representative's blocker) needs no ray; an inner child's ray reports
+    // its blocker for the culling of its subtree.
+    auto evalChild = [&](uint32_t light, const RGB& intensity, VPLKind kind, const LightTreeNode* inner,
+                         float limit, int32_t knownBlocker) {
         ChildRep c;
         c.mg = unitMG(light);
         if ((c.mg * intensity).isBlack()) return c;  // contributes nothing: no ray
-        if (blocks(knownBlocker, box)) {
+        if (blocks(knownBlocker, kind, inner, light)) {
             c.blocker = knownBlocker;
             c.hidden = true;
             return c;
         }
-        c.v = visibility(light, limit, !leafChild);
+        c.v = visibility(light, limit, inner != nullptr);
         c.estimatedV = lastEstimated;
         c.blocker = lastBlocker;
-        c.hidden = !leafChild && blocks(c.blocker, box);
+        c.hidden = inner && blocks(c.blocker, kind, inner, light);
         return c;
     };
     // A node entering the cut; `known` is what its parent found for its representative (null for a root).
@@ -233,7 +242,7 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         if (isLeaf(ref)) {
             uint32_t light = leafLight(ref);
             const VPL& v = vpls_.lights[light];
-            ChildRep c = known ? *known : evalChild(light, v.intensity, Bounds3(v.p), true, kInfinity, -1);
+            ChildRep c = known ? *known : evalChild(light, v.intensity, kind, nullptr, kInfinity, -1);
             RGB unshadowed = c.mg * v.intensity;
             float vis = c.v;
             if (c.estimatedV) {
@@ -260,7 +269,7 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         float bound = clusterErrorBound(info, kind, sp, minDist2);
         if (bound == 0) return;  // no light of the cluster reaches sp: dropped without a ray
         int32_t knownBlocker = known ? known->blocker : -1;
-        if (blocks(knownBlocker, node.box)) {
+        if (blocks(knownBlocker, kind, &node, 0)) {
             st.clustersCulled++;
             return;
         }
@@ -274,15 +283,14 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             RGB intensity = inner ? inner->intensity : vpls_.lights[rep].intensity;
             if (known && rep == node.representative) {
                 n.child[k] = *known;
-                n.child[k].hidden = inner && blocks(knownBlocker, inner->box);
+                n.child[k].hidden = inner && blocks(knownBlocker, kind, inner, 0);
             } else {
                 // The child can contribute at most the node's bound times its share of the intensity.
                 float lum = std::max(0.f, intensity.luminance());
                 float limit = nodeLum > 0 ? bound * std::min(1.f, lum / nodeLum) : bound;
-                Bounds3 box = inner ? inner->box : Bounds3(vpls_.lights[rep].p);
-                n.child[k] = evalChild(rep, intensity, box, leafChild, limit, knownBlocker);
+                n.child[k] = evalChild(rep, intensity, kind, inner, limit, knownBlocker);
                 // A new blocker that hides the whole cluster: it leaves the cut.
-                if (n.child[k].blocker != knownBlocker && blocks(n.child[k].blocker, node.box)) {
+                if (n.child[k].blocker != knownBlocker && blocks(n.child[k].blocker, kind, &node, 0)) {
                     st.clustersCulled++;
                     return;
                 }

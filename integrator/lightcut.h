@@ -19,7 +19,8 @@
 // |               |         |          | add at most this fraction of the threshold gets the cut's visibility |
 // |               |         |          | ratio so far instead of a shadow ray                                |
 // | occlusion-    | bool    | true     | a cluster wholly inside the shadow volume of a triangle that blocked |
-// | culling       |         |          | one of the cut's rays is occluded: V = 0, bound 0, no more rays      |
+// | culling       |         |          | one of the cut's rays (directional lights: its cone of directions)   |
+// |               |         |          | is occluded: V = 0, bound 0, no more rays                           |
 //
 // A cluster's estimate is the sum over its two children of I_child * M G V(child's representative), one
 // shadow ray per child: the paper's M G V I_C taken at two points of the cluster (Walter et al. 2005 use one).

@@ -114,6 +114,13 @@ class ManyLightHost {
         (void)blocker;
         return visible(sp, q);
     }
+    // visibleToward(sp, w) with the blocking triangle reported in the same way, for directional lights.
+    virtual bool visibleTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
+                                        bool* found) const {
+        *found = false;
+        (void)blocker;
+        return visibleToward(sp, w);
+    }
 };
 
 }  // namespace lc

@@ -3,8 +3,12 @@
 // points, random interior points) intersected with the triangle in double precision: 0 violations. The test
 // also asserts that the culling is not vacuous (boxes well inside the shadow volume are found blocked) and
 // covers the degenerate cases: zero-size boxes, p on the triangle's plane, collinear triangles, boxes that
-// straddle the plane or reach outside the triangle's edges.
+// straddle the plane or reach outside the triangle's edges. The same for cones of directions (directional
+// lights, whose rays go to infinity): every ray of a "blocked" cone must cross the triangle.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 #include "bounds/visibility_bounds.h"
 #include "tests/bounds/bound_test_util.h"
@@ -127,6 +131,83 @@ TEST(VisibilityBounds, DegenerateInputsAreNeverBlocked) {
     // Non-finite vertices never block.
     OccluderTriangle bad{{Point3(-1, -1, 1), Point3(1, -1, 1), Point3(0, kInfinity, 1)}};
     EXPECT_FALSE(triangleBlocksBox(p, bad, Bounds3(Point3(0, 0, 5))));
+}
+
+// A cone of directions from p through a random point of a random triangle (often inside the triangle's
+// pyramid, sometimes reaching out of it), with degenerate triangles and p on the plane mixed in.
+struct DirectionConfig {
+    Point3 p;
+    OccluderTriangle tri;
+    Vec3 axis;
+    float cosHalf;
+};
+
+DirectionConfig randomDirectionConfig(TestRng& r) {
+    Config base = randomConfig(r);  // triangle and p as for the boxes
+    DirectionConfig c{base.p, base.tri, Vec3(0, 0, 1), 1.f};
+    D3 v[3] = {D3(base.tri.v[0]), D3(base.tri.v[1]), D3(base.tri.v[2])};
+    double b0 = r.u(), b1 = r.u() * (1 - b0);
+    D3 through = v[0] + b0 * (v[1] - v[0]) + b1 * (v[2] - v[0]);
+    D3 d = through - D3(c.p.x, c.p.y, c.p.z);
+    if (lend(d) == 0) d = uniformSphere(r);
+    if (r.chance(0.02)) d = -1.0 * d;  // away from the triangle
+    c.axis = unitFloat(d);
+    double theta = r.chance(0.05) ? 0.0 : r.logUniform(1e-7, 1.0);
+    if (r.chance(0.01)) theta = r.uniform(1.5, 3.2);  // 86 to 180 degrees
+    c.cosHalf = float(std::cos(theta));
+    return c;
+}
+
+TEST(VisibilityBounds, BlockedConesOfDirectionsAreBlockedForEveryDirection) {
+    TestRng r(20261220);
+    const int kConfigs = 1000000;
+    int blocked = 0, violations = 0;
+    for (int i = 0; i < kConfigs; ++i) {
+        DirectionConfig c = randomDirectionConfig(r);
+        if (!triangleBlocksDirections(c.p, c.tri, c.axis, c.cosHalf)) continue;
+        ++blocked;
+        // The directions the float cone holds: its axis, 16 on its boundary and 8 inside.
+        D3 axis = normd(D3(c.axis)), t1, t2, p(c.p.x, c.p.y, c.p.z);
+        basisD(axis, &t1, &t2);
+        double ct = double(c.cosHalf), st = std::sqrt(std::max(0.0, 1 - ct * ct));
+        std::vector<D3> dirs{axis};
+        for (int k = 0; k < 16; ++k) {
+            double phi = 2 * kPiD * k / 16;
+            dirs.push_back(ct * axis + (st * std::cos(phi)) * t1 + (st * std::sin(phi)) * t2);
+        }
+        for (int k = 0; k < 8; ++k) dirs.push_back(sampleConeBasis(r, axis, t1, t2, ct, 0.0));
+        for (const D3& w : dirs)
+            if (!segmentHitsTriangle(p, p + w, c.tri, std::numeric_limits<double>::infinity())) {
+                if (violations++ < 5) ADD_FAILURE() << "config " << i << ": a direction of a blocked cone is open";
+            }
+    }
+    EXPECT_EQ(violations, 0);
+    EXPECT_GT(blocked, kConfigs / 5) << blocked << " of " << kConfigs;
+    std::printf("[visibility] %d of %d cones of directions blocked, %d violations\n", blocked, kConfigs,
+                violations);
+}
+
+TEST(VisibilityBounds, DegenerateConesAreNeverBlocked) {
+    OccluderTriangle tri{{Point3(-1, -1, 1), Point3(1, -1, 1), Point3(0, 1, 1)}};
+    Point3 p(0, 0, 0);
+    Vec3 up(0, 0, 1);
+    // One direction through the middle, and a narrow cone around it, are blocked.
+    EXPECT_TRUE(triangleBlocksDirections(p, tri, up, 1.f));
+    EXPECT_TRUE(triangleBlocksDirections(p, tri, up, std::cos(0.3f)));
+    // The opposite direction, a cone reaching past an edge, a hemisphere, a zero or NaN axis: not blocked.
+    EXPECT_FALSE(triangleBlocksDirections(p, tri, -up, 1.f));
+    EXPECT_FALSE(triangleBlocksDirections(p, tri, up, std::cos(0.8f)));
+    EXPECT_FALSE(triangleBlocksDirections(p, tri, up, 0.f));
+    EXPECT_FALSE(triangleBlocksDirections(p, tri, up, -1.f));
+    EXPECT_FALSE(triangleBlocksDirections(p, tri, Vec3(0, 0, 0), 1.f));
+    EXPECT_FALSE(triangleBlocksDirections(p, tri, Vec3(std::nanf(""), 0, 1), 1.f));
+    // Within the angular margin of an edge: the direction toward the middle of the edge y = -1.
+    EXPECT_FALSE(triangleBlocksDirections(p, tri, normalize(Vec3(0, -1, 1)), 1.f));
+    EXPECT_TRUE(triangleBlocksDirections(p, tri, normalize(Vec3(0, -0.99f, 1)), 1.f));
+    // p on the plane, or a collinear triangle.
+    EXPECT_FALSE(triangleBlocksDirections(Point3(0, 0, 1), tri, up, 1.f));
+    OccluderTriangle line{{Point3(-1, 0, 1), Point3(0, 0, 1), Point3(1, 0, 1)}};
+    EXPECT_FALSE(triangleBlocksDirections(p, line, up, 1.f));
 }
 
 }  // namespace

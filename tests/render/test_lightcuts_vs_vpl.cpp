@@ -114,6 +114,47 @@ TEST(LightcutsVsVPL, OcclusionCullingIsExactAndSavesRays) {
                    std::to_string(on.stats.number("shadow_rays") / off.stats.number("shadow_rays")));
 }
 
+// A room lit by a uniform sky through a 1x1 opening in its ceiling: floor, back wall and a ceiling of four
+// quads around the opening, seen from inside.
+static RenderResult renderSkylitRoom(const std::string& integrator) {
+    auto quad = [](const std::string& p) {
+        return "Shape \"trianglemesh\" \"point3 P\" [" + p + "] \"integer indices\" [0 1 2 0 2 3]\n";
+    };
+    std::string scene =
+        "Film \"rgb\" \"integer xresolution\" [32] \"integer yresolution\" [32]\n"
+        "LookAt 0 1.2 1.9  0 0 -0.5  0 1 0\nCamera \"perspective\" \"float fov\" [70]\nWorldBegin\n"
+        "LightSource \"infinite\" \"rgb L\" [1 1 1]\n"
+        "Material \"diffuse\" \"rgb reflectance\" [0.5 0.5 0.5]\n" +
+        quad("-2 0 -2 2 0 -2 2 0 2 -2 0 2") + quad("-2 0 -2 2 0 -2 2 2 -2 -2 2 -2") +
+        quad("-2 2 -2 2 2 -2 2 2 -0.5 -2 2 -0.5") + quad("-2 2 0.5 2 2 0.5 2 2 2 -2 2 2") +
+        quad("-2 2 -0.5 -0.5 2 -0.5 -0.5 2 0.5 -2 2 0.5") + quad("0.5 2 -0.5 2 2 -0.5 2 2 0.5 0.5 2 0.5");
+    return renderQuietly(*loadSceneFromString(scene, withIntegrator(integrator)));
+}
+
+// Occlusion culling of directional lights (an environment's VPLs): clusters of sky directions behind the
+// ceiling or the wall are proven occluded as cones of directions, and the image stays within its bounds of
+// vpl with culling on and off.
+TEST(LightcutsVsVPL, OcclusionCullingOfDirectionalLightsIsExactAndSavesRays) {
+    const std::string vpls = " \"integer vpls\" [4000] \"integer maxdepth\" [1]";
+    RenderResult ref = renderSkylitRoom("vpl" + vpls);
+    RenderResult on = renderSkylitRoom("lightcuts" + vpls);
+    RenderResult off = renderSkylitRoom("lightcuts" + vpls + " \"bool occlusionculling\" false");
+    EXPECT_GT(on.stats.number("clusters_culled_by_blockers"), 1000);
+    EXPECT_EQ(off.stats.number("clusters_culled_by_blockers"), 0);
+    EXPECT_LT(on.stats.number("shadow_rays"), 0.9 * off.stats.number("shadow_rays"));
+    double relOn = expectPixelsWithinTheirBounds(on, ref, "sky, occlusionculling true");
+    double relOff = expectPixelsWithinTheirBounds(off, ref, "sky, occlusionculling false");
+    RecordProperty("mean_relative_error_off", std::to_string(relOff));
+    RecordProperty("mean_relative_error_on", std::to_string(relOn));
+    RecordProperty("clusters_culled", std::to_string(on.stats.number("clusters_culled_by_blockers")));
+    RecordProperty("shadow_rays_on_over_off",
+                   std::to_string(on.stats.number("shadow_rays") / off.stats.number("shadow_rays")));
+    std::printf("[sky] culled %.0f, shadow rays on/off %.0f/%.0f, mean cut on/off %.1f/%.1f\n",
+                on.stats.number("clusters_culled_by_blockers"), on.stats.number("shadow_rays"),
+                off.stats.number("shadow_rays"), on.stats.number("mean_cut_size"),
+                off.stats.number("mean_cut_size"));
+}
+
 // A blocker with an alpha mask is not opaque: the host reports no blockers in such a scene, nothing is culled,
 // and the light through the fully transparent square reaches the floor as in vpl.
 TEST(LightcutsVsVPL, OcclusionCullingIgnoresAlphaMaskedBlockers) {

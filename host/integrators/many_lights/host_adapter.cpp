@@ -242,13 +242,11 @@ bool HostAdapter::visible(const ShadingPoint& sp, const Point3& q) const {
     return unoccluded(shadowRay(sp, q), 1 - 1e-4f);
 }
 
-bool HostAdapter::visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
-                                   bool* found) const {
+bool HostAdapter::unoccludedOrBlocker(const Ray& ray, float tMax, OccluderTriangle* blocker, bool* found) const {
     *found = false;
-    if (blockerMeshes_.empty()) return visible(sp, q);
     // The closest hit instead of any hit: the nearest blocker covers the most of the clusters behind it.
     SceneGeometry::PrimitiveHit hit;
-    if (!scene_.geometry.intersectPrimitive(shadowRay(sp, q), 1 - 1e-4f, &hit)) return true;
+    if (!scene_.geometry.intersectPrimitive(ray, tMax, &hit)) return true;
     if (hit.geomID < blockerMeshes_.size() && blockerMeshes_[hit.geomID]) {
         const TriangleMesh& mesh = *blockerMeshes_[hit.geomID];
         unsigned v[3];
@@ -259,12 +257,34 @@ bool HostAdapter::visibleOrBlocker(const ShadingPoint& sp, const Point3& q, Occl
     return false;
 }
 
-bool HostAdapter::visibleToward(const ShadingPoint& sp, const Vec3& w) const {
+bool HostAdapter::visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
+                                   bool* found) const {
+    if (blockerMeshes_.empty()) {
+        *found = false;
+        return visible(sp, q);
+    }
+    return unoccludedOrBlocker(shadowRay(sp, q), 1 - 1e-4f, blocker, found);
+}
+
+bool HostAdapter::visibleTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
+                                         bool* found) const {
+    if (blockerMeshes_.empty()) {
+        *found = false;
+        return visibleToward(sp, w);
+    }
+    return unoccludedOrBlocker(shadowRayToward(sp, w), kInfinity, blocker, found);
+}
+
+Ray HostAdapter::shadowRayToward(const ShadingPoint& sp, const Vec3& w) const {
     Ray r;
     r.o = offsetRayOrigin(sp.p, sp.ng, w);
     r.d = w;
     r.time = sp.time;
-    return unoccluded(r, kInfinity);
+    return r;
+}
+
+bool HostAdapter::visibleToward(const ShadingPoint& sp, const Vec3& w) const {
+    return unoccluded(shadowRayToward(sp, w), kInfinity);
 }
 
 }  // namespace lc

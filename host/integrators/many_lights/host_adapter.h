@@ -29,6 +29,8 @@ class HostAdapter : public ManyLightHost {
     bool visibleToward(const ShadingPoint& sp, const Vec3& w) const override;
     bool visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
                           bool* found) const override;
+    bool visibleTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
+                                bool* found) const override;
 
   private:
     struct Emitter {
@@ -36,7 +38,10 @@ class HostAdapter : public ManyLightHost {
         EmitterInfo info;
     };
     bool unoccluded(Ray ray, float tMax) const;
+    // The closest hit's triangle when it is an opaque blocker (see blockerMeshes_).
+    bool unoccludedOrBlocker(const Ray& ray, float tMax, OccluderTriangle* blocker, bool* found) const;
     Ray shadowRay(const ShadingPoint& sp, const Point3& q) const;
+    Ray shadowRayToward(const ShadingPoint& sp, const Vec3& w) const;
     const Scene& scene_;
     std::vector<Emitter> emitters_;
     float sceneRadius_ = 1;
