@@ -81,4 +81,22 @@ bool ShadowVolume::blocksDirections(const Vec3& axis, float cosHalfAngle) const 
     return true;
 }
 
+namespace {
+float maxAbs(const Point3& a) { return std::max({std::abs(a.x), std::abs(a.y), std::abs(a.z)}); }
+}  // namespace
+
+bool boxOnSide(const Bounds3& box, const Point3& p, const Vec3& side) {
+    if (box.empty()) return false;
+    Vec3 c = box.center() - p, h = 0.5f * box.diagonal();
+    float minDot = dot(c, side) - (std::abs(h.x * side.x) + std::abs(h.y * side.y) + std::abs(h.z * side.z));
+    float margin = 1e-4f * (length(c) + length(h)) + 1e-6f * (maxAbs(p) + maxAbs(box.pMin) + maxAbs(box.pMax));
+    return minDot > margin;
+}
+
+bool coneOnSide(const Vec3& axis, float cosHalf, const Vec3& side) {
+    if (!(cosHalf > 0)) return false;
+    float d = dot(axis, side), s = std::sqrt(std::max(0.f, 1 - cosHalf * cosHalf));
+    return d * cosHalf - std::sqrt(std::max(0.f, 1 - d * d)) * s > 1e-4f;
+}
+
 }  // namespace lc

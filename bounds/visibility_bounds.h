@@ -19,8 +19,12 @@
 
 namespace lc {
 
+// An opaque triangle that blocked a shadow ray, and where that ray started: hosts offset a shadow ray's origin
+// from the shading point (the bundled one by 1e-4 of its largest coordinate), so the shadow volume that holds
+// for the host's rays has its apex there, not at the shading point.
 struct OccluderTriangle {
     std::array<Point3, 3> v;
+    Point3 rayOrigin{};
 };
 
 constexpr double kAngularMargin = 1e-5;
@@ -30,8 +34,8 @@ constexpr double kPlaneMargin = 1e-5;
 // the rays' unit directions, both of order 1e-7.
 constexpr double kDirectionMargin = 1e-5;
 
-// The region an opaque triangle hides from a point p, set up once per (p, triangle) so that the cut can test
-// many boxes against it: 8 corners times 4 dot products each, no square roots.
+// The region an opaque triangle hides from a point p (a ray's origin), set up once per (p, triangle) so that
+// the cut can test many boxes against it: 8 corners times 4 dot products each, no square roots.
 class ShadowVolume {
   public:
     // nullopt when the triangle is degenerate or not finite, or p lies (nearly) on its plane.
@@ -50,6 +54,14 @@ class ShadowVolume {
     double sp_;       // distance from p to the plane
     double e_[3][3];  // unit normals of the planes through p and each edge, pointing into the volume
 };
+
+// Whether every point of `box` lies on the side `side` (a unit normal) of the plane through p, by a margin
+// that covers the float sign test of dot(y - p, side) with which a host picks a shadow ray's origin (and this
+// test's own rounding): a shadow volume from that origin applies to the box only then.
+bool boxOnSide(const Bounds3& box, const Point3& p, const Vec3& side);
+// The same for a cone of unit directions (unit axis, cosine of its half-angle): dot(w, side) > 1e-4 for every
+// direction w of the cone.
+bool coneOnSide(const Vec3& axis, float cosHalf, const Vec3& side);
 
 inline bool triangleBlocksDirections(const Point3& p, const OccluderTriangle& tri, const Vec3& axis,
                                      float cosHalfAngle) {

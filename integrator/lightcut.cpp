@@ -122,6 +122,14 @@ float clusterErrorBound(const ClusterInfo& c, VPLKind kind, const ShadingPoint& 
 }
 
 namespace {
+// A triangle that blocked one of the cut's shadow rays: its shadow volume from the ray's origin, and the side
+// of the shading point's tangent plane the ray went to (the unit normal on that side). Only rays to that side
+// start at that origin (ManyLightHost::visibleOrBlocker), so only clusters wholly on it can be culled.
+struct Blocker {
+    ShadowVolume volume;
+    Vec3 side;
+};
+
 // What the cut knows of one child of a node: its representative's unshadowed M G and visibility.
 struct ChildRep {
     RGB mg;                   // M G at unit intensity of the child's representative
@@ -162,18 +170,21 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     float skippedLeafBound = 0;  // the unshadowed contributions of leaves whose ray was skipped
     auto threshold = [&] { return settings_.maxError * std::max(total.luminance(), absoluteFloor_); };
     // Triangles that blocked this cut's shadow rays: a cluster behind one of them, inside its shadow volume
-    // from sp, is occluded as a whole (bounds/visibility_bounds.h) and leaves the cut with bound 0.
-    thread_local std::vector<ShadowVolume> blockers;
+    // from the ray's origin, is occluded as a whole (bounds/visibility_bounds.h) and leaves the cut with bound 0.
+    thread_local std::vector<Blocker> blockers;
     blockers.clear();
     // Whether a blocker hides a tree node (or, with node null, one light): its box of positions, or for
     // directional lights its cone of directions toward the lights (the negated travel directions).
     auto blocks = [&](int32_t blocker, VPLKind kind, const LightTreeNode* node, uint32_t light) {
         if (blocker < 0) return false;
-        const ShadowVolume& volume = blockers[size_t(blocker)];
-        if (kind == VPLKind::Directional)
-            return node ? volume.blocksDirections(-node->coneAxis, node->coneCos)
-                        : volume.blocksDirections(-vpls_.lights[light].n, 1.f);
-        return volume.blocksBox(node ? node->box : Bounds3(vpls_.lights[light].p));
+        const Blocker& b = blockers[size_t(blocker)];
+        if (kind == VPLKind::Directional) {
+            Vec3 axis = node ? -node->coneAxis : -vpls_.lights[light].n;
+            float cosHalf = node ? node->coneCos : 1.f;
+            return coneOnSide(axis, cosHalf, b.side) && b.volume.blocksDirections(axis, cosHalf);
+        }
+        Bounds3 box = node ? node->box : Bounds3(vpls_.lights[light].p);
+        return boxOnSide(box, sp.p, b.side) && b.volume.blocksBox(box);
     };
     // M G of a light at unit intensity: dividing an estimate by the light's intensity would zero every channel
     // the light lacks for the whole cluster (found by the stress suite).
@@ -205,11 +216,15 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             OccluderTriangle tri;
             visible = v.kind == VPLKind::Directional ? host_.visibleTowardOrBlocker(sp, -v.n, &tri, &found)
                                                      : host_.visibleOrBlocker(sp, v.p, &tri, &found);
+            // The side of the tangent plane the ray went to (an origin is only shared on one side), where the
+            // host's float test of that side cannot have come out the other way.
+            Vec3 toLight = v.kind == VPLKind::Directional ? -v.n : v.p - sp.p;
+            float side = dot(toLight, sp.ng);
             std::optional<ShadowVolume> volume;
-            if (found) volume = ShadowVolume::make(sp.p, tri);
+            if (found && std::abs(side) > 1e-5f * length(toLight)) volume = ShadowVolume::make(tri.rayOrigin, tri);
             if (volume) {
                 lastBlocker = int32_t(blockers.size());
-                blockers.push_back(*volume);
+                blockers.push_back({*volume, side > 0 ? sp.ng : -sp.ng});
             }
         } else {
             visible = vplVisible(v, sp, host_);

@@ -104,17 +104,20 @@ class ManyLightHost {
     virtual bool visible(const ShadingPoint& sp, const Point3& q) const = 0;
     // True when nothing blocks the ray from sp toward direction w (to infinity).
     virtual bool visibleToward(const ShadingPoint& sp, const Vec3& w) const = 0;
-    // visible(sp, q), and when the segment is blocked by an opaque triangle, that triangle (true in *found):
-    // lightcuts then tests whole clusters against it (bounds/visibility_bounds.h). A host that cannot tell
-    // keeps this default, which reports no triangle; the bundled one reports them in static scenes without
-    // alpha masks or media.
+    // visible(sp, q), and when the segment is blocked by an opaque triangle, that triangle and the origin of
+    // the ray it blocked (true in *found): lightcuts then tests whole clusters against it
+    // (bounds/visibility_bounds.h). The host must start every shadow ray from sp toward points on the same
+    // side of sp's geometric tangent plane (the sign of dot(q - sp.p, sp.ng)) at that same origin, as an
+    // offset that depends only on that sign does. A host that cannot tell keeps this default, which reports no
+    // triangle; the bundled one reports them in static scenes without alpha masks or media.
     virtual bool visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
                                   bool* found) const {
         *found = false;
         (void)blocker;
         return visible(sp, q);
     }
-    // visibleToward(sp, w) with the blocking triangle reported in the same way, for directional lights.
+    // visibleToward(sp, w) with the blocking triangle reported in the same way (the side: the sign of
+    // dot(w, sp.ng)), for directional lights.
     virtual bool visibleTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
                                         bool* found) const {
         *found = false;

@@ -4,7 +4,9 @@
 // also asserts that the culling is not vacuous (boxes well inside the shadow volume are found blocked) and
 // covers the degenerate cases: zero-size boxes, p on the triangle's plane, collinear triangles, boxes that
 // straddle the plane or reach outside the triangle's edges. The same for cones of directions (directional
-// lights, whose rays go to infinity): every ray of a "blocked" cone must cross the triangle.
+// lights, whose rays go to infinity): every ray of a "blocked" cone must cross the triangle. boxOnSide and
+// coneOnSide (a volume from a ray's origin applies only to clusters on that ray's side of the tangent plane)
+// accept only boxes and cones wholly on the side, by the host's float test as well as in double.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -208,6 +210,59 @@ TEST(VisibilityBounds, DegenerateConesAreNeverBlocked) {
     EXPECT_FALSE(triangleBlocksDirections(Point3(0, 0, 1), tri, up, 1.f));
     OccluderTriangle line{{Point3(-1, 0, 1), Point3(0, 0, 1), Point3(1, 0, 1)}};
     EXPECT_FALSE(triangleBlocksDirections(p, line, up, 1.f));
+}
+
+// boxOnSide and coneOnSide: every point (direction) of a box (cone) they accept is on the given side, by the
+// float test a host makes (dot(y - p, n) > 0 in float) and in double; and they are not vacuous.
+TEST(VisibilityBounds, SideTestsAcceptOnlyClustersWhollyOnTheSide) {
+    TestRng r(20261221);
+    const int kConfigs = 200000;
+    int boxesAccepted = 0, conesAccepted = 0, violations = 0;
+    for (int i = 0; i < kConfigs; ++i) {
+        double scale = r.logUniform(1e-2, 1e4);
+        D3 p = scale * D3(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1));
+        Vec3 n = unitFloat(uniformSphere(r));
+        // A box near the plane: its centre at a small signed distance, its size up to that of the distance.
+        double dist = scale * r.uniform(-0.1, 1) * (r.chance(0.1) ? 1e-5 : 1);
+        D3 c = p + dist * D3(n) + (scale * r.uniform(0, 1)) * uniformSphere(r);
+        double half = r.chance(0.1) ? 0.0 : scale * r.logUniform(1e-6, 0.5);
+        D3 e(half * r.u(), half * r.u(), half * r.u());
+        Bounds3 box(toPoint(c - e), toPoint(c + e));
+        Point3 pf = toPoint(p);
+        if (boxOnSide(box, pf, n)) {
+            ++boxesAccepted;
+            for (const D3& y : boxPoints(box, r, 4)) {
+                Point3 yf = toPoint(y);
+                bool floatSide = dot(yf - pf, n) > 0;  // what a host computes
+                bool exactSide = dotd(y - D3(pf.x, pf.y, pf.z), D3(n)) > 0;
+                if (!floatSide || !exactSide) ++violations;
+            }
+        }
+        // A cone around a direction near the plane.
+        D3 axis = normd(D3(n) + r.uniform(-1.5, 1.5) * uniformSphere(r));
+        float cosHalf = float(std::cos(r.chance(0.1) ? 0.0 : r.logUniform(1e-6, 1.6)));
+        Vec3 axisF = unitFloat(axis);
+        if (coneOnSide(axisF, cosHalf, n)) {
+            ++conesAccepted;
+            D3 a = normd(D3(axisF)), t1, t2;
+            basisD(a, &t1, &t2);
+            for (int k = 0; k < 12; ++k) {
+                D3 w = sampleConeBasis(r, a, t1, t2, double(cosHalf), 0.5);
+                if (!(dot(unitFloat(w), n) > 0) || !(dotd(w, D3(n)) > 0)) ++violations;
+            }
+        }
+    }
+    EXPECT_EQ(violations, 0);
+    EXPECT_GT(boxesAccepted, kConfigs / 4);
+    EXPECT_GT(conesAccepted, kConfigs / 10);
+    // Boxes that reach the plane, or cones that reach 90 degrees from the normal, are refused.
+    EXPECT_FALSE(boxOnSide(Bounds3(Point3(-1, -1, 0), Point3(1, 1, 1)), Point3(0, 0, 0), Vec3(0, 0, 1)));
+    EXPECT_TRUE(boxOnSide(Bounds3(Point3(-1, -1, 0.1f), Point3(1, 1, 1)), Point3(0, 0, 0), Vec3(0, 0, 1)));
+    EXPECT_FALSE(boxOnSide(Bounds3(), Point3(0, 0, 0), Vec3(0, 0, 1)));
+    EXPECT_FALSE(coneOnSide(normalize(Vec3(1, 0, 1)), std::cos(0.8f), Vec3(0, 0, 1)));
+    EXPECT_TRUE(coneOnSide(normalize(Vec3(1, 0, 1)), std::cos(0.7f), Vec3(0, 0, 1)));
+    std::printf("[visibility] side tests: %d boxes and %d cones accepted, %d violations\n", boxesAccepted,
+                conesAccepted, violations);
 }
 
 }  // namespace

@@ -77,11 +77,16 @@ TEST(LightcutsVsVPL, CoatedConductorPixelsWithinTheirErrorBoundOfBruteForce) {
     expectWithinBoundsOfBruteForce("scenes/killeroos/killeroo-coated-gold.pbrt", 48);
 }
 
-// A floor and a back wall under a small light, with a large square in between (`blockerParams` added to it).
-static RenderResult renderOccluderScene(const std::string& integrator, const std::string& blockerParams) {
+// A floor and a back wall under a small light, with a large square in between (`blockerParams` added to it),
+// seen from `cameraDistance` times the usual distance with a field of view as many times narrower.
+static RenderResult renderOccluderScene(const std::string& integrator, const std::string& blockerParams,
+                                        double cameraDistance = 1) {
+    std::string eye = std::to_string(3 * cameraDistance), fov = std::to_string(50 / cameraDistance);
     std::string scene =
         "Film \"rgb\" \"integer xresolution\" [32] \"integer yresolution\" [32]\n"
-        "LookAt 0 3 3  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" [50]\nWorldBegin\n"
+        "LookAt 0 " +
+        eye + " " + eye + "  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" [" + fov +
+        "]\nWorldBegin\n"
         "Material \"diffuse\" \"rgb reflectance\" [0.5 0.5 0.5]\n"
         "Shape \"trianglemesh\" \"point3 P\" [-2 0 -2 2 0 -2 2 0 2 -2 0 2] \"integer indices\" [0 1 2 0 2 3]\n"
         "Shape \"trianglemesh\" \"point3 P\" [-2 0 -2 2 0 -2 2 3 -2 -2 3 -2] \"integer indices\" [0 1 2 0 2 3]\n"
@@ -153,6 +158,18 @@ TEST(LightcutsVsVPL, OcclusionCullingOfDirectionalLightsIsExactAndSavesRays) {
                 on.stats.number("clusters_culled_by_blockers"), on.stats.number("shadow_rays"),
                 off.stats.number("shadow_rays"), on.stats.number("mean_cut_size"),
                 off.stats.number("mean_cut_size"));
+}
+
+// The host offsets a shadow ray's origin by 1e-4 of its largest coordinate (in camera space): with the camera
+// 1000x farther away that is about 0.4 here, 40% of the distance to the square. The shadow volumes are taken
+// from the rays' origins, so the culling stays exact (with volumes from the shading point, 6 pixels of this
+// image fell outside their error bounds).
+TEST(LightcutsVsVPL, OcclusionCullingHoldsForTheHostsOffsetRayOrigins) {
+    const std::string vpls = " \"integer vpls\" [4000]";
+    RenderResult ref = renderOccluderScene("vpl" + vpls, "", 1000);
+    RenderResult on = renderOccluderScene("lightcuts" + vpls, "", 1000);
+    EXPECT_GT(on.stats.number("clusters_culled_by_blockers"), 1000);
+    expectPixelsWithinTheirBounds(on, ref, "camera 1000x farther");
 }
 
 // A blocker with an alpha mask is not opaque: the host reports no blockers in such a scene, nothing is culled,

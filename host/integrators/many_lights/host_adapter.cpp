@@ -252,6 +252,7 @@ bool HostAdapter::unoccludedOrBlocker(const Ray& ray, float tMax, OccluderTriang
         unsigned v[3];
         mesh.triangle(hit.primID, v);
         for (int k = 0; k < 3; ++k) blocker->v[size_t(k)] = mesh.position(v[k]);
+        blocker->rayOrigin = ray.o;  // offsetRayOrigin: the same for every direction on one side of ng
         *found = true;
     }
     return false;
