@@ -3,6 +3,8 @@
 // the cut's error bound (the lightcuts.errorbound AOV), the mean relative error is below maxerror, and far fewer
 // shadow rays are cast. On the Cornell box (diffuse) and on the coated-gold killeroos (coatedconductor, whose
 // material bound was once unbounded: its cuts stopped at maxcutsize in arbitrary order, 22% mean error here).
+#include <functional>
+
 #include "render_test_util.h"
 
 using namespace lc;
@@ -102,21 +104,33 @@ static RenderResult renderOccluderScene(const std::string& integrator, const std
 // Occlusion culling: clusters of the light behind the square are proven occluded without further rays
 // (clusters_culled_by_blockers > 0, fewer shadow rays than with "bool occlusionculling" false), and both renders
 // stay within their error bounds of vpl.
+// Renders `render`'s scene with vpl and with lightcuts, culling on and off: the culling must cull clusters and
+// save shadow rays, and both lightcuts images must stay within their error bounds of vpl.
+static void expectCullingExactAndSaving(const std::function<RenderResult(const std::string&)>& render,
+                                        const std::string& vpls, const std::string& what) {
+    RenderResult ref = render("vpl" + vpls);
+    RenderResult on = render("lightcuts" + vpls);
+    RenderResult off = render("lightcuts" + vpls + " \"bool occlusionculling\" false");
+    EXPECT_GT(on.stats.number("clusters_culled_by_blockers"), 1000) << what;
+    EXPECT_EQ(off.stats.number("clusters_culled_by_blockers"), 0) << what;
+    EXPECT_LT(on.stats.number("shadow_rays"), 0.9 * off.stats.number("shadow_rays")) << what;
+    double relOn = expectPixelsWithinTheirBounds(on, ref, what + ", occlusionculling true");
+    double relOff = expectPixelsWithinTheirBounds(off, ref, what + ", occlusionculling false");
+    ::testing::Test::RecordProperty("mean_relative_error_off", std::to_string(relOff));
+    ::testing::Test::RecordProperty("mean_relative_error_on", std::to_string(relOn));
+    ::testing::Test::RecordProperty("clusters_culled",
+                                    std::to_string(on.stats.number("clusters_culled_by_blockers")));
+    ::testing::Test::RecordProperty("shadow_rays_on_over_off", std::to_string(on.stats.number("shadow_rays") /
+                                                                              off.stats.number("shadow_rays")));
+    std::printf("[%s] culled %.0f, shadow rays on/off %.0f/%.0f, mean cut on/off %.1f/%.1f\n", what.c_str(),
+                on.stats.number("clusters_culled_by_blockers"), on.stats.number("shadow_rays"),
+                off.stats.number("shadow_rays"), on.stats.number("mean_cut_size"),
+                off.stats.number("mean_cut_size"));
+}
+
 TEST(LightcutsVsVPL, OcclusionCullingIsExactAndSavesRays) {
-    const std::string vpls = " \"integer vpls\" [4000]";
-    RenderResult ref = renderOccluderScene("vpl" + vpls, "");
-    RenderResult on = renderOccluderScene("lightcuts" + vpls, "");
-    RenderResult off = renderOccluderScene("lightcuts" + vpls + " \"bool occlusionculling\" false", "");
-    EXPECT_GT(on.stats.number("clusters_culled_by_blockers"), 1000);
-    EXPECT_EQ(off.stats.number("clusters_culled_by_blockers"), 0);
-    EXPECT_LT(on.stats.number("shadow_rays"), 0.9 * off.stats.number("shadow_rays"));
-    double relOn = expectPixelsWithinTheirBounds(on, ref, "occlusionculling true");
-    double relOff = expectPixelsWithinTheirBounds(off, ref, "occlusionculling false");
-    RecordProperty("mean_relative_error_off", std::to_string(relOff));
-    RecordProperty("mean_relative_error_on", std::to_string(relOn));
-    RecordProperty("clusters_culled", std::to_string(on.stats.number("clusters_culled_by_blockers")));
-    RecordProperty("shadow_rays_on_over_off",
-                   std::to_string(on.stats.number("shadow_rays") / off.stats.number("shadow_rays")));
+    expectCullingExactAndSaving([](const std::string& integrator) { return renderOccluderScene(integrator, ""); },
+                                " \"integer vpls\" [4000]", "square");
 }
 
 // A room lit by a uniform sky through a 1x1 opening in its ceiling: floor, back wall and a ceiling of four
@@ -140,24 +154,7 @@ static RenderResult renderSkylitRoom(const std::string& integrator) {
 // ceiling or the wall are proven occluded as cones of directions, and the image stays within its bounds of
 // vpl with culling on and off.
 TEST(LightcutsVsVPL, OcclusionCullingOfDirectionalLightsIsExactAndSavesRays) {
-    const std::string vpls = " \"integer vpls\" [4000] \"integer maxdepth\" [1]";
-    RenderResult ref = renderSkylitRoom("vpl" + vpls);
-    RenderResult on = renderSkylitRoom("lightcuts" + vpls);
-    RenderResult off = renderSkylitRoom("lightcuts" + vpls + " \"bool occlusionculling\" false");
-    EXPECT_GT(on.stats.number("clusters_culled_by_blockers"), 1000);
-    EXPECT_EQ(off.stats.number("clusters_culled_by_blockers"), 0);
-    EXPECT_LT(on.stats.number("shadow_rays"), 0.9 * off.stats.number("shadow_rays"));
-    double relOn = expectPixelsWithinTheirBounds(on, ref, "sky, occlusionculling true");
-    double relOff = expectPixelsWithinTheirBounds(off, ref, "sky, occlusionculling false");
-    RecordProperty("mean_relative_error_off", std::to_string(relOff));
-    RecordProperty("mean_relative_error_on", std::to_string(relOn));
-    RecordProperty("clusters_culled", std::to_string(on.stats.number("clusters_culled_by_blockers")));
-    RecordProperty("shadow_rays_on_over_off",
-                   std::to_string(on.stats.number("shadow_rays") / off.stats.number("shadow_rays")));
-    std::printf("[sky] culled %.0f, shadow rays on/off %.0f/%.0f, mean cut on/off %.1f/%.1f\n",
-                on.stats.number("clusters_culled_by_blockers"), on.stats.number("shadow_rays"),
-                off.stats.number("shadow_rays"), on.stats.number("mean_cut_size"),
-                off.stats.number("mean_cut_size"));
+    expectCullingExactAndSaving(renderSkylitRoom, " \"integer vpls\" [4000] \"integer maxdepth\" [1]", "sky");
 }
 
 // The host offsets a shadow ray's origin by 1e-4 of its largest coordinate (in camera space): with the camera
