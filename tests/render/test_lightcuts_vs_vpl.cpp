@@ -101,9 +101,6 @@ static RenderResult renderOccluderScene(const std::string& integrator, const std
     return renderQuietly(*loadSceneFromString(scene, withIntegrator(integrator)));
 }
 
-// Occlusion culling: clusters of the light behind the square are proven occluded without further rays
-// (clusters_culled_by_blockers > 0, fewer shadow rays than with "bool occlusionculling" false), and both renders
-// stay within their error bounds of vpl.
 // Renders `render`'s scene with vpl and with lightcuts, culling on and off: the culling must cull clusters and
 // save shadow rays, and both lightcuts images must stay within their error bounds of vpl.
 static void expectCullingExactAndSaving(const std::function<RenderResult(const std::string&)>& render,
@@ -128,6 +125,9 @@ static void expectCullingExactAndSaving(const std::function<RenderResult(const s
                 off.stats.number("mean_cut_size"));
 }
 
+// Occlusion culling: clusters of the light behind the square are proven occluded without further rays
+// (clusters_culled_by_blockers > 0, fewer shadow rays than with "bool occlusionculling" false), and both renders
+// stay within their error bounds of vpl.
 TEST(LightcutsVsVPL, OcclusionCullingIsExactAndSavesRays) {
     expectCullingExactAndSaving([](const std::string& integrator) { return renderOccluderScene(integrator, ""); },
                                 " \"integer vpls\" [4000]", "square");

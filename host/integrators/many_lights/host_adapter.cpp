@@ -244,6 +244,7 @@ bool HostAdapter::visible(const ShadingPoint& sp, const Point3& q) const {
 
 bool HostAdapter::unoccludedOrBlocker(const Ray& ray, float tMax, OccluderTriangle* blocker, bool* found) const {
     *found = false;
+    if (blockerMeshes_.empty()) return unoccluded(ray, tMax);  // no triangle can be reported here
     // The closest hit instead of any hit: the nearest blocker covers the most of the clusters behind it.
     SceneGeometry::PrimitiveHit hit;
     if (!scene_.geometry.intersectPrimitive(ray, tMax, &hit)) return true;
@@ -260,19 +261,11 @@ bool HostAdapter::unoccludedOrBlocker(const Ray& ray, float tMax, OccluderTriang
 
 bool HostAdapter::visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
                                    bool* found) const {
-    if (blockerMeshes_.empty()) {
-        *found = false;
-        return visible(sp, q);
-    }
     return unoccludedOrBlocker(shadowRay(sp, q), 1 - 1e-4f, blocker, found);
 }
 
 bool HostAdapter::visibleTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
                                          bool* found) const {
-    if (blockerMeshes_.empty()) {
-        *found = false;
-        return visibleToward(sp, w);
-    }
     return unoccludedOrBlocker(shadowRayToward(sp, w), kInfinity, blocker, found);
 }
 

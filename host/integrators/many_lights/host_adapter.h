@@ -38,7 +38,8 @@ class HostAdapter : public ManyLightHost {
         EmitterInfo info;
     };
     bool unoccluded(Ray ray, float tMax) const;
-    // The closest hit's triangle when it is an opaque blocker (see blockerMeshes_).
+    // unoccluded(ray, tMax), reporting the closest hit's triangle when it is an opaque blocker (see
+    // blockerMeshes_).
     bool unoccludedOrBlocker(const Ray& ray, float tMax, OccluderTriangle* blocker, bool* found) const;
     Ray shadowRay(const ShadingPoint& sp, const Point3& q) const;
     Ray shadowRayToward(const ShadingPoint& sp, const Vec3& w) const;
