@@ -20,6 +20,9 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
     s.treeSeed = params.getOneInt("treeseed", -1);
     s.adaptiveShadow = params.getOneFloat("adaptiveshadow", 0.f);
     s.occlusionCulling = params.getOneBool("occlusionculling", true);
+    s.penumbraScale = params.getOneFloat("penumbrascale", 0.25f);
+    if (!(s.penumbraScale > 0 && s.penumbraScale <= 1))
+        errorAt(params.locationOf("penumbrascale"), "\"penumbrascale\" must be in (0, 1] (1 turns it off)");
     if (!(s.adaptiveShadow >= 0 && s.adaptiveShadow < 1))
         errorAt(params.locationOf("adaptiveshadow"), "\"adaptiveshadow\" must be in [0, 1) (0 turns it off)");
     if (!(s.maxError > 0) || !std::isfinite(s.maxError))
@@ -53,7 +56,8 @@ std::string LightcutSettings::toString() const {
            (representatives == RepresentativeChoice::Random ? " representative random" : "") +
            (treeSeed >= 0 ? " treeseed " + std::to_string(treeSeed) : "") +
            (adaptiveShadow > 0 ? " adaptiveshadow " + std::to_string(adaptiveShadow) : "") +
-           (occlusionCulling ? "" : " occlusionculling false");
+           (occlusionCulling ? "" : " occlusionculling false") +
+           (penumbraScale != 0.25f ? " penumbrascale " + std::to_string(penumbraScale) : "");
 }
 
 size_t LightForest::memoryBytes() const {
@@ -137,17 +141,24 @@ struct ChildRep {
     bool estimatedV = false;  // v is the ratio, not a ray
     int32_t blocker = -1;     // a triangle that blocked its ray (index into the cut's blockers), or -1
     bool hidden = false;      // the child's whole box lies in a blocker's shadow volume: V = 0 for all its lights
+    bool occluded = false;    // it could contribute, but its ray was blocked or it is hidden
 };
+
+// Generations of a refinement that stay penumbra nodes: the node whose representatives disagree on visibility
+// and its children (a child whose two representatives agree can still straddle the shadow's edge).
+constexpr uint8_t kPenumbraGenerations = 2;
 
 // An inner node of the cut. Its estimate is the sum over its two children of I_child * M G V(child's
 // representative): two representatives per cluster, each with its own shadow ray (see lightcut.h).
 struct CutNode {
     float bound;
+    float key;  // the refinement order: the bound, divided by penumbrascale for penumbra nodes
     uint32_t ref;
     uint8_t kind;
+    uint8_t penumbra;  // generations it and its descendants stay penumbra nodes (0: not one)
     RGB estimate;
     ChildRep child[2];
-    bool operator<(const CutNode& o) const { return bound < o.bound; }
+    bool operator<(const CutNode& o) const { return key < o.key; }
 };
 }  // namespace
 
@@ -242,17 +253,20 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         if ((c.mg * intensity).isBlack()) return c;  // contributes nothing: no ray
         if (blocks(knownBlocker, kind, inner, light)) {
             c.blocker = knownBlocker;
-            c.hidden = true;
+            c.hidden = c.occluded = true;
             return c;
         }
         c.v = visibility(light, limit, inner != nullptr);
         c.estimatedV = lastEstimated;
         c.blocker = lastBlocker;
         c.hidden = inner && blocks(c.blocker, kind, inner, light);
+        c.occluded = c.v == 0 || c.hidden;
         return c;
     };
-    // A node entering the cut; `known` is what its parent found for its representative (null for a root).
-    auto consider = [&](uint32_t ref, VPLKind kind, const LightTree& tree, const ChildRep* known) {
+    // A node entering the cut; `known` is what its parent found for its representative (null for a root), and
+    // `parentPenumbra` the parent's penumbra generations.
+    auto consider = [&](uint32_t ref, VPLKind kind, const LightTree& tree, const ChildRep* known,
+                        uint8_t parentPenumbra) {
         st.nodesVisited++;
         if (isLeaf(ref)) {
             uint32_t light = leafLight(ref);
@@ -288,7 +302,7 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             st.clustersCulled++;
             return;
         }
-        CutNode n{bound, ref, uint8_t(kind), RGB(0.f), {}};
+        CutNode n{bound, bound, ref, uint8_t(kind), 0, RGB(0.f), {}};
         float nodeLum = node.intensity.luminance();
         for (int k = 0; k < 2; ++k) {
             uint32_t child = node.child[k];
@@ -299,6 +313,7 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             if (known && rep == node.representative) {
                 n.child[k] = *known;
                 n.child[k].hidden = inner && blocks(knownBlocker, kind, inner, 0);
+                n.child[k].occluded = n.child[k].occluded || n.child[k].hidden;
             } else {
                 // The child can contribute at most the node's bound times its share of the intensity.
                 float lum = std::max(0.f, intensity.luminance());
@@ -317,22 +332,28 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             return;
         }
         total += n.estimate;
+        // Penumbra refinement: one representative visible and the other occluded means the cluster straddles a
+        // shadow's edge, where its visibility is the least certain part of its estimate; it and its children
+        // are refined down to penumbrascale times the threshold (the bound criterion still holds for all).
+        bool straddles = (n.child[0].v > 0 && n.child[1].occluded) || (n.child[1].v > 0 && n.child[0].occluded);
+        n.penumbra = straddles ? kPenumbraGenerations : uint8_t(parentPenumbra > 0 ? parentPenumbra - 1 : 0);
+        if (n.penumbra > 0) n.key = bound / settings_.penumbraScale;
         push(n);
     };
     for (int k = 0; k < kVPLKindCount; ++k) {
         const LightTree& t = forest_.trees[size_t(k)];
-        if (!t.empty()) consider(t.root(), VPLKind(k), t, nullptr);
+        if (!t.empty()) consider(t.root(), VPLKind(k), t, nullptr, 0);
     }
     while (!heap.empty()) {
         const CutNode& top = heap.front();
-        if (top.bound <= threshold() || st.cutSize + int(heap.size()) >= settings_.maxCutSize) break;
+        if (top.key <= threshold() || st.cutSize + int(heap.size()) >= settings_.maxCutSize) break;
         CutNode n = top;
         std::pop_heap(heap.begin(), heap.end());
         heap.pop_back();
         total -= n.estimate;
         const LightTree& t = forest_.trees[n.kind];
         const LightTreeNode& node = t.node(n.ref);
-        for (int k = 0; k < 2; ++k) consider(node.child[k], VPLKind(n.kind), t, &n.child[k]);
+        for (int k = 0; k < 2; ++k) consider(node.child[k], VPLKind(n.kind), t, &n.child[k], n.penumbra);
     }
     st.cutSize += int(heap.size());
     st.errorBound = skippedLeafBound;

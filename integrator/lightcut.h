@@ -21,6 +21,8 @@
 // | occlusion-    | bool    | true     | a cluster wholly inside the shadow volume of a triangle that blocked |
 // | culling       |         |          | one of the cut's rays (directional lights: its cone of directions)   |
 // |               |         |          | is occluded: V = 0, bound 0, no more rays                           |
+// | penumbrascale | float   | 0.25     | a node whose two representatives disagree on visibility, and its     |
+// |               |         |          | children, are refined to this fraction of the threshold (1: off)     |
 //
 // A cluster's estimate is the sum over its two children of I_child * M G V(child's representative), one
 // shadow ray per child: the paper's M G V I_C taken at two points of the cluster (Walter et al. 2005 use one).
@@ -49,6 +51,7 @@ struct LightcutSettings {
     int64_t treeSeed = -1;  // < 0: the VPL seed
     float adaptiveShadow = 0;
     bool occlusionCulling = true;
+    float penumbraScale = 0.25f;  // (0, 1]: 1 refines penumbra nodes like any other
     static LightcutSettings fromParams(const ParameterDictionary& params);
     std::string toString() const;
 };

@@ -145,3 +145,59 @@ TEST(Lightcut, ErrorFollowsMaxErrorAndCutsStaySmall) {
     EXPECT_GT(meanCut[1], meanCut[0]);
     EXPECT_LT(meanCut[0], 1000.0);
 }
+
+namespace {
+// Mean relative error and mean cut size of the cuts at `n` points on the floor below the mock host's blocker;
+// each cut's error stays within its bound.
+std::pair<double, double> floorErrorAndCut(const VPLSet& vpls, const LightForest& forest,
+                                           const test::MockHost& host, const LightcutSettings& s, int n) {
+    LightcutEvaluator cuts(vpls, forest, host, s, 0.f);
+    test::LambertSurface surf(Vec3(0, 0, 1), RGB(0.8f), Vec3(0, 0, 1));
+    RNG rng(31);
+    double errSum = 0, cutSum = 0;
+    for (int i = 0; i < n; ++i) {
+        ShadingPoint sp;
+        sp.p = Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 0);
+        sp.ng = sp.ns = sp.wo = Vec3(0, 0, 1);
+        sp.surface = &surf;
+        CutStats st;
+        float est = cuts.evaluate(sp, &st).luminance();
+        float exact = exactSum(vpls, sp, host).luminance();
+        EXPECT_LE(std::abs(est - exact), st.errorBound * 1.001f + 1e-7f) << "point " << i;
+        errSum += std::abs(est - exact) / std::max(exact, 1e-6f);
+        cutSum += st.cutSize;
+    }
+    return {errSum / n, cutSum / n};
+}
+}  // namespace
+
+// Penumbra refinement: clusters whose two representatives disagree on visibility (and their children) are
+// refined to penumbrascale times the threshold. With the blocker that refines further and lowers the error,
+// every cut staying within its bound; without it no representatives disagree, so it changes nothing (that it
+// spends the cut better than a lower maxerror is a render test's, LightcutsVsVPL.PenumbraRefinement...).
+TEST(Lightcut, PenumbraRefinementLowersTheErrorAtShadowEdgesOnly) {
+    VPLSet vpls = sceneVPLs(6000, 17);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 2, RepresentativeChoice::Central);
+    LightcutSettings off, on;
+    off.penumbraScale = 1.f;
+    on.penumbraScale = 0.25f;
+    test::MockHost open;
+    auto [errOpenOff, cutOpenOff] = floorErrorAndCut(vpls, forest, open, off, 200);
+    auto [errOpenOn, cutOpenOn] = floorErrorAndCut(vpls, forest, open, on, 200);
+    EXPECT_EQ(errOpenOn, errOpenOff);
+    EXPECT_EQ(cutOpenOn, cutOpenOff);
+    test::MockHost shadowed;
+    shadowed.blockerZ = 1.f;
+    shadowed.blockerHalfWidth = 0.7f;
+    auto [errOff, cutOff] = floorErrorAndCut(vpls, forest, shadowed, off, 400);
+    auto [errOn, cutOn] = floorErrorAndCut(vpls, forest, shadowed, on, 400);
+    ::testing::Test::RecordProperty("mean_error_off", std::to_string(errOff));
+    ::testing::Test::RecordProperty("mean_error_on", std::to_string(errOn));
+    ::testing::Test::RecordProperty("mean_cut_off", std::to_string(cutOff));
+    ::testing::Test::RecordProperty("mean_cut_on", std::to_string(cutOn));
+    std::printf("penumbrascale 1: error %.4f%%, cut %.1f; 0.25: error %.4f%%, cut %.1f\n", errOff * 100, cutOff,
+                errOn * 100, cutOn);
+    EXPECT_LT(errOn, 0.9 * errOff);
+    EXPECT_GT(cutOn, cutOff);
+    EXPECT_LT(cutOn, 1.5 * cutOff);
+}

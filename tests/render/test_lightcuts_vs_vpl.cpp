@@ -29,10 +29,15 @@ static RenderResult renderAt(const std::string& file, int resolution, const std:
     return renderQuietly(*loadScene(file, ov));
 }
 
+struct PixelAccuracy {
+    double meanRelativeError;
+    double shareWithin2Percent;
+};
+
 // Every pixel of lc differs from ref by at most its lightcuts.errorbound AOV (up to float rounding); returns the
-// mean relative error and records the accuracy figures.
-static double expectPixelsWithinTheirBounds(const RenderResult& lc, const RenderResult& ref,
-                                            const std::string& what) {
+// mean relative error and the share of pixels within 2%, and records them.
+static PixelAccuracy expectPixelsWithinTheirBounds(const RenderResult& lc, const RenderResult& ref,
+                                                   const std::string& what) {
     int within = 0, total = 0, boundViolations = 0;
     double worst = 0, relSum = 0;
     for (int y = 0; y < lc.image.height; ++y)
@@ -54,7 +59,7 @@ static double expectPixelsWithinTheirBounds(const RenderResult& lc, const Render
     EXPECT_EQ(boundViolations, 0) << what;
     EXPECT_LT(relSum / total, 0.02) << what << ": share within 2%: " << double(within) / total << ", worst "
                                     << worst;
-    return relSum / total;
+    return {relSum / total, double(within) / total};
 }
 
 static void expectWithinBoundsOfBruteForce(const std::string& file, int resolution) {
@@ -77,6 +82,27 @@ TEST(LightcutsVsVPL, CornellBoxPixelsWithinTheirErrorBoundOfBruteForce) {
 
 TEST(LightcutsVsVPL, CoatedConductorPixelsWithinTheirErrorBoundOfBruteForce) {
     expectWithinBoundsOfBruteForce("scenes/killeroos/killeroo-coated-gold.pbrt", 48);
+}
+
+// Penumbra refinement spends a cut better than a lower maxerror: on the Cornell box (whose boxes' shadows and
+// unlit ceiling take most of the pixels over 2%), the default penumbrascale at maxerror 0.02 visits fewer nodes
+// than penumbrascale 1 at 0.017 and puts more pixels within 2% of vpl (measured: 344 nodes per point and
+// 99.71% against 355 and 99.44%). Both stay within their error bounds.
+TEST(LightcutsVsVPL, PenumbraRefinementBuysMoreAccuracyPerNodeThanALowerMaxError) {
+    const std::string file = "scenes/cornell-box/scene-v4.pbrt";
+    const std::string vpls = " \"integer vpls\" [4000] \"integer vplseed\" [3]";
+    RenderResult ref = renderAt(file, 64, "vpl" + vpls);
+    RenderResult on = renderAt(file, 64, "lightcuts" + vpls);
+    RenderResult lower =
+        renderAt(file, 64, "lightcuts" + vpls + " \"float maxerror\" [0.017] \"float penumbrascale\" [1]");
+    PixelAccuracy accOn = expectPixelsWithinTheirBounds(on, ref, "penumbrascale 0.25");
+    PixelAccuracy accLower = expectPixelsWithinTheirBounds(lower, ref, "maxerror 0.017, penumbrascale 1");
+    double nodesOn = on.stats.number("nodes_visited_per_shading_point");
+    double nodesLower = lower.stats.number("nodes_visited_per_shading_point");
+    std::printf("penumbrascale 0.25: %.2f%% within 2%%, %.0f nodes; maxerror 0.017 alone: %.2f%%, %.0f nodes\n",
+                100 * accOn.shareWithin2Percent, nodesOn, 100 * accLower.shareWithin2Percent, nodesLower);
+    EXPECT_LT(nodesOn, nodesLower);
+    EXPECT_GT(accOn.shareWithin2Percent, accLower.shareWithin2Percent);
 }
 
 // A floor and a back wall under a small light, with a large square in between (`blockerParams` added to it),
@@ -111,8 +137,8 @@ static void expectCullingExactAndSaving(const std::function<RenderResult(const s
     EXPECT_GT(on.stats.number("clusters_culled_by_blockers"), 1000) << what;
     EXPECT_EQ(off.stats.number("clusters_culled_by_blockers"), 0) << what;
     EXPECT_LT(on.stats.number("shadow_rays"), 0.9 * off.stats.number("shadow_rays")) << what;
-    double relOn = expectPixelsWithinTheirBounds(on, ref, what + ", occlusionculling true");
-    double relOff = expectPixelsWithinTheirBounds(off, ref, what + ", occlusionculling false");
+    double relOn = expectPixelsWithinTheirBounds(on, ref, what + ", occlusionculling true").meanRelativeError;
+    double relOff = expectPixelsWithinTheirBounds(off, ref, what + ", occlusionculling false").meanRelativeError;
     ::testing::Test::RecordProperty("mean_relative_error_off", std::to_string(relOff));
     ::testing::Test::RecordProperty("mean_relative_error_on", std::to_string(relOn));
     ::testing::Test::RecordProperty("clusters_culled",
