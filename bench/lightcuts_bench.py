@@ -137,12 +137,14 @@ def vpl_spec(vpls, maxdepth=5):
 
 
 def lc_spec(vpls, maxerror=DEFAULT_MAXERROR, treebuilder=DEFAULT_BUILDER, treeseed=None, adaptiveshadow=None,
-            representative=None):
+            representative=None, penumbrascale=None):
     seed = f' "integer treeseed" [{treeseed}]' if treeseed is not None else ""
     if representative is not None:
         seed += f' "string representative" "{representative}"'
     if adaptiveshadow is not None:
         seed += f' "float adaptiveshadow" [{adaptiveshadow}]'
+    if penumbrascale is not None:
+        seed += f' "float penumbrascale" [{penumbrascale}]'
     return (f'lightcuts {vpl_params(vpls)} "float maxerror" [{maxerror}] "integer maxcutsize" [{MAXCUTSIZE}] '
             f'"float minerror" [1e-4] "string treebuilder" "{treebuilder}"{seed}')
 

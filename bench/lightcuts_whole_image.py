@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
-"""Lightcuts against vpl on the whole 512x512 image of the issue's two target scenes (about 35 minutes).
+"""Lightcuts against vpl on the whole 512x512 image of the issue's two target scenes (about 55 minutes).
 
     python3 bench/lightcuts_whole_image.py [--quick] [--lcrender PATH] [--reuse] [--no-venv]
 
-bench/lightcuts_bench.py compares lightcuts with vpl on 96x96 crops, since vpl over the whole image costs 12-16
-minutes per scene. This script pays that once: vpl and lightcuts (maxerror 0.02, 0.015, 0.01) on every pixel of
-the Cornell box and killeroo-simple at 512x512 with 100k VPLs, so the speed-up includes what a real render
-amortizes (VPL generation, tree build, pre-pass) and the accuracy covers every pixel. A direct-light-only path
-render (maxdepth 1) splits the pixels into those that receive no direct light (umbra: lit by VPLs of indirect light
-alone) and the rest. Writes docs/bench/lightcuts_whole_image.md and .json; images go to bench/out/lightcuts-whole/.
+bench/lightcuts_bench.py compares lightcuts with vpl on 96x96 crops, since vpl over the whole image costs 15-20
+minutes per scene. This script pays that once: vpl and lightcuts on every pixel of the Cornell box and
+killeroo-simple at 512x512 with 100k VPLs (maxerror 0.03 to 0.01, and 0.02 without penumbra refinement), so the
+speed-up includes what a real render amortizes (VPL generation, tree build, pre-pass) and the accuracy covers every
+pixel. A direct-light-only path render (maxdepth 1) splits the pixels into those that receive no direct light
+(umbra: lit by VPLs of indirect light alone) and the rest. Writes docs/bench/lightcuts_whole_image.md and .json;
+images go to bench/out/lightcuts-whole/.
 
 Uses bench/.venv made by bench/lightcuts_bench.py (run that once first, or pass --no-venv inside an environment
 with its requirements). --quick (64x64, 2000 VPLs, report in bench/out/lightcuts-whole-quick/) only checks that
@@ -30,7 +31,8 @@ import lightcuts_bench as lb  # noqa: E402  (specs, git and machine info shared 
 SCENE_KEYS = ("cornell", "killeroo")  # the issue's target scenes
 FULL_SIZE = {"res": 512, "vpls": 100000}  # the issue's targets
 QUICK_SIZE = {"res": 64, "vpls": 2000}  # --quick
-MAXERRORS = (0.02, 0.015, 0.01)
+# (maxerror, penumbrascale): the default penumbra refinement (None) at four maxerrors, and without it (1) at 0.02.
+RUNS = ((0.03, None), (0.02, None), (0.015, None), (0.01, None), (0.02, 1))
 DIRECT_SPP = 16  # of the maxdepth-1 path render that finds the pixels without direct light
 TIMING_REPEATS = 2
 
@@ -64,18 +66,24 @@ def run_scene(tools, runner, key, size):
     vsum = tools.run_summary(ref)
     out = {"label": sc["label"], "file": sc["file"], "vpl": vsum, "direct_run": tools.run_summary(direct),
            "lightcuts": []}
-    for me in MAXERRORS:
-        run = runner.render(f"{key}_whole_lc_me{me}", path, lb.lc_spec(vpls, me), resolution,
-                            repeat=TIMING_REPEATS)
+    for me, ps in RUNS:
+        name = f"{key}_whole_lc_me{me}" + ("" if ps is None else f"_ps{ps}")
+        run = runner.render(name, path, lb.lc_spec(vpls, me, penumbrascale=ps), resolution, repeat=TIMING_REPEATS)
         st, maps, _ = lb.accuracy_vs_vpl(tools, run, ref_rgb)
         cut = tools.read_channels(run["exr"], ["lightcuts.cutsize"])[..., 0]
-        row = {"maxerror": me, **tools.run_summary(run), "accuracy": st,
+        row = {"maxerror": me, "penumbrascale": ps, **tools.run_summary(run), "accuracy": st,
                "by_class": by_class(tools, maps["rel"], cut, masks)}
         row["speedup_render"] = ref["stats"]["render_seconds"] / run["stats"]["render_seconds"]
         row["speedup_cpu"] = ref["cpu_seconds"] / run["cpu_seconds"]
         row["speedup_shading"] = vsum["shading_seconds"] / row["shading_seconds"]
         out["lightcuts"].append(row)
     return out
+
+
+def setting(row):
+    """The maxerror column: the maxerror, and the penumbrascale when it is not the default."""
+    ps = row.get("penumbrascale")
+    return f"{row['maxerror']}" + ("" if ps is None else f", penumbrascale {ps}")
 
 
 def pct(x):
@@ -106,7 +114,7 @@ def report(res):
         for row in r["lightcuts"]:
             a = row["accuracy"]
             lines.append(
-                f"| {key} | {row['maxerror']} | {v['render_seconds']:.1f} / {v['cpu_seconds']:.1f} | "
+                f"| {key} | {setting(row)} | {v['render_seconds']:.1f} / {v['cpu_seconds']:.1f} | "
                 f"{row['render_seconds']:.2f} / {row['cpu_seconds']:.2f} | {row['speedup_render']:.1f}x / "
                 f"{row['speedup_cpu']:.1f}x / {row['speedup_shading']:.1f}x | {pct(a['share_within_2pct'])} | "
                 f"{pct(a['rel_error_mean'])} / {pct(a['rel_error_p99'])} | "
@@ -120,7 +128,7 @@ def report(res):
         for row in r["lightcuts"]:
             for name, c in row["by_class"].items():
                 cut = "-" if c["mean_cut"] is None else f"{c['mean_cut']:.0f}"
-                lines.append(f"| {key} | {row['maxerror']} | {name} | {pct(c['share'])} | {pct(c['within_2pct'])} "
+                lines.append(f"| {key} | {setting(row)} | {name} | {pct(c['share'])} | {pct(c['within_2pct'])} "
                              f"| {pct(c['rel_error_mean'])} | {cut} | {pct(c['share_at_maxcutsize'])} |")
     return "\n".join(lines) + "\n"
 
