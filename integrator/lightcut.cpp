@@ -20,7 +20,7 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
     s.treeSeed = params.getOneInt("treeseed", -1);
     s.adaptiveShadow = params.getOneFloat("adaptiveshadow", 0.f);
     s.occlusionCulling = params.getOneBool("occlusionculling", true);
-    s.penumbraScale = params.getOneFloat("penumbrascale", 0.25f);
+    s.penumbraScale = params.getOneFloat("penumbrascale", s.penumbraScale);
     if (!(s.penumbraScale > 0 && s.penumbraScale <= 1))
         errorAt(params.locationOf("penumbrascale"), "\"penumbrascale\" must be in (0, 1] (1 turns it off)");
     if (!(s.adaptiveShadow >= 0 && s.adaptiveShadow < 1))
@@ -57,7 +57,8 @@ std::string LightcutSettings::toString() const {
            (treeSeed >= 0 ? " treeseed " + std::to_string(treeSeed) : "") +
            (adaptiveShadow > 0 ? " adaptiveshadow " + std::to_string(adaptiveShadow) : "") +
            (occlusionCulling ? "" : " occlusionculling false") +
-           (penumbraScale != 0.25f ? " penumbrascale " + std::to_string(penumbraScale) : "");
+           (penumbraScale != LightcutSettings{}.penumbraScale ? " penumbrascale " + std::to_string(penumbraScale)
+                                                               : "");
 }
 
 size_t LightForest::memoryBytes() const {
