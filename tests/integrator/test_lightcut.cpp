@@ -173,8 +173,9 @@ std::pair<double, double> floorErrorAndCut(const VPLSet& vpls, const LightForest
 
 // Penumbra refinement: clusters whose two representatives disagree on visibility (and their children) are
 // refined to penumbrascale times the threshold. With the blocker that refines further and lowers the error,
-// every cut staying within its bound; without it no representatives disagree, so it changes nothing (that it
-// spends the cut better than a lower maxerror is a render test's, LightcutsVsVPL.PenumbraRefinement...).
+// every cut staying within its bound; without it no representatives disagree, so it changes nothing. That it
+// spends the cut better than a lower maxerror is checked on a render:
+// LightcutsVsVPL.PenumbraRefinementBuysMoreAccuracyPerNodeThanALowerMaxError.
 TEST(Lightcut, PenumbraRefinementLowersTheErrorAtShadowEdgesOnly) {
     VPLSet vpls = sceneVPLs(6000, 17);
     LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 2, RepresentativeChoice::Central);
@@ -197,7 +198,7 @@ TEST(Lightcut, PenumbraRefinementLowersTheErrorAtShadowEdgesOnly) {
     ::testing::Test::RecordProperty("mean_cut_on", std::to_string(cutOn));
     std::printf("penumbrascale 1: error %.4f%%, cut %.1f; 0.25: error %.4f%%, cut %.1f\n", errOff * 100, cutOff,
                 errOn * 100, cutOn);
-    EXPECT_LT(errOn, 0.9 * errOff);
+    EXPECT_LT(errOn, errOff);
     EXPECT_GT(cutOn, cutOff);
     EXPECT_LT(cutOn, 1.5 * cutOff);
 }

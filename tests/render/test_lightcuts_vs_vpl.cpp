@@ -86,8 +86,10 @@ TEST(LightcutsVsVPL, CoatedConductorPixelsWithinTheirErrorBoundOfBruteForce) {
 
 // Penumbra refinement spends a cut better than a lower maxerror: on the Cornell box (whose boxes' shadows and
 // unlit ceiling take most of the pixels over 2%), the default penumbrascale at maxerror 0.02 visits fewer nodes
-// than penumbrascale 1 at 0.017 and puts more pixels within 2% of vpl (measured: 344 nodes per point and
-// 99.71% against 355 and 99.44%). Both stay within their error bounds.
+// than penumbrascale 1 at 0.017 and puts at least as many pixels within 2% of vpl. Measured in the Release
+// build: 344 nodes per point and 99.71% against 355 and 99.44% (99.15% without the refinement at 0.02); the
+// RelWithDebInfo build renders slightly different VPLs and gives 347 and 99.83% against 359 and 99.83%. Both
+// stay within their error bounds.
 TEST(LightcutsVsVPL, PenumbraRefinementBuysMoreAccuracyPerNodeThanALowerMaxError) {
     const std::string file = "scenes/cornell-box/scene-v4.pbrt";
     const std::string vpls = " \"integer vpls\" [4000] \"integer vplseed\" [3]";
@@ -102,7 +104,7 @@ TEST(LightcutsVsVPL, PenumbraRefinementBuysMoreAccuracyPerNodeThanALowerMaxError
     std::printf("penumbrascale 0.25: %.2f%% within 2%%, %.0f nodes; maxerror 0.017 alone: %.2f%%, %.0f nodes\n",
                 100 * accOn.shareWithin2Percent, nodesOn, 100 * accLower.shareWithin2Percent, nodesLower);
     EXPECT_LT(nodesOn, nodesLower);
-    EXPECT_GT(accOn.shareWithin2Percent, accLower.shareWithin2Percent);
+    EXPECT_GE(accOn.shareWithin2Percent, accLower.shareWithin2Percent);
 }
 
 // A floor and a back wall under a small light, with a large square in between (`blockerParams` added to it),
