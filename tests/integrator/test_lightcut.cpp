@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "integrator/lightcut.h"
 #include "integrator/vpl_generator.h"
 #include "mock_host.h"
@@ -108,52 +110,15 @@ TEST(Lightcut, ZeroToleranceEqualsBruteForce) {
     EXPECT_LT(st.errorBound, 1e-6f);
 }
 
-// Each node of a finished cut has a bound below maxerror times the estimate. The error of a cut is a sum of
-// representative-sampling errors, so it falls with maxerror (roughly as the square root of the cut size),
-// and at the default 2% its mean stays below 2%; cut sizes stay far below the light count (sublinear cost).
-TEST(Lightcut, ErrorFollowsMaxErrorAndCutsStaySmall) {
-    VPLSet vpls = sceneVPLs(20000, 21);
-    LightForest forest = LightForest::build(vpls, TreeBuilder::TopDown, 5);
-    test::MockHost host;
-    double meanError[2], meanCut[2];
-    const float maxErrors[2] = {0.02f, 0.005f};
-    for (int m = 0; m < 2; ++m) {
-        LightcutSettings s;
-        s.maxError = maxErrors[m];
-        LightcutEvaluator cuts(vpls, forest, host, s, 0.f);
-        RNG rng(2);
-        double errSum = 0, cutSum = 0;
-        const int n = 300;
-        for (int i = 0; i < n; ++i) {
-            test::LambertSurface surf(Vec3(0, 0, 1), RGB(0.8f), Vec3(0, 0, 1));
-            ShadingPoint sp;
-            sp.p = Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 0);
-            sp.ng = sp.ns = Vec3(0, 0, 1);
-            sp.wo = Vec3(0, 0, 1);
-            sp.surface = &surf;
-            CutStats st;
-            float est = cuts.evaluate(sp, &st).luminance();
-            float exact = exactSum(vpls, sp, host).luminance();
-            errSum += std::abs(est - exact) / exact;
-            cutSum += st.cutSize;
-        }
-        meanError[m] = errSum / n;
-        meanCut[m] = cutSum / n;
-    }
-    EXPECT_LT(meanError[0], maxErrors[0]);
-    EXPECT_LT(meanError[1], meanError[0]);
-    EXPECT_GT(meanCut[1], meanCut[0]);
-    EXPECT_LT(meanCut[0], 1000.0);
-}
-
 namespace {
-// Mean relative error and mean cut size of the cuts at `n` points on the floor below the mock host's blocker;
-// each cut's error stays within its bound.
+// Mean relative error and mean cut size of the cuts at `n` random points (seed `seed`) on the floor z = 0 below
+// the lights (and the mock host's blocker, if any); each cut's error stays within its bound.
 std::pair<double, double> floorErrorAndCut(const VPLSet& vpls, const LightForest& forest,
-                                           const test::MockHost& host, const LightcutSettings& s, int n) {
+                                           const test::MockHost& host, const LightcutSettings& s, int n,
+                                           uint64_t seed) {
     LightcutEvaluator cuts(vpls, forest, host, s, 0.f);
     test::LambertSurface surf(Vec3(0, 0, 1), RGB(0.8f), Vec3(0, 0, 1));
-    RNG rng(31);
+    RNG rng(seed);
     double errSum = 0, cutSum = 0;
     for (int i = 0; i < n; ++i) {
         ShadingPoint sp;
@@ -171,6 +136,26 @@ std::pair<double, double> floorErrorAndCut(const VPLSet& vpls, const LightForest
 }
 }  // namespace
 
+// Each node of a finished cut has a bound below maxerror times the estimate. The error of a cut is a sum of
+// representative-sampling errors, so it falls with maxerror (roughly as the square root of the cut size),
+// and at the default 2% its mean stays below 2%; cut sizes stay far below the light count (sublinear cost).
+TEST(Lightcut, ErrorFollowsMaxErrorAndCutsStaySmall) {
+    VPLSet vpls = sceneVPLs(20000, 21);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::TopDown, 5);
+    test::MockHost host;
+    double meanError[2], meanCut[2];
+    const float maxErrors[2] = {0.02f, 0.005f};
+    for (int m = 0; m < 2; ++m) {
+        LightcutSettings s;
+        s.maxError = maxErrors[m];
+        std::tie(meanError[m], meanCut[m]) = floorErrorAndCut(vpls, forest, host, s, 300, 2);
+    }
+    EXPECT_LT(meanError[0], maxErrors[0]);
+    EXPECT_LT(meanError[1], meanError[0]);
+    EXPECT_GT(meanCut[1], meanCut[0]);
+    EXPECT_LT(meanCut[0], 1000.0);
+}
+
 // Penumbra refinement: clusters whose two representatives disagree on visibility (and their children) are
 // refined to penumbrascale times the threshold. With the blocker that refines further and lowers the error,
 // every cut staying within its bound; without it no representatives disagree, so it changes nothing. That it
@@ -183,15 +168,15 @@ TEST(Lightcut, PenumbraRefinementLowersTheErrorAtShadowEdgesOnly) {
     off.penumbraScale = 1.f;
     on.penumbraScale = 0.25f;
     test::MockHost open;
-    auto [errOpenOff, cutOpenOff] = floorErrorAndCut(vpls, forest, open, off, 200);
-    auto [errOpenOn, cutOpenOn] = floorErrorAndCut(vpls, forest, open, on, 200);
+    auto [errOpenOff, cutOpenOff] = floorErrorAndCut(vpls, forest, open, off, 200, 31);
+    auto [errOpenOn, cutOpenOn] = floorErrorAndCut(vpls, forest, open, on, 200, 31);
     EXPECT_EQ(errOpenOn, errOpenOff);
     EXPECT_EQ(cutOpenOn, cutOpenOff);
     test::MockHost shadowed;
     shadowed.blockerZ = 1.f;
     shadowed.blockerHalfWidth = 0.7f;
-    auto [errOff, cutOff] = floorErrorAndCut(vpls, forest, shadowed, off, 400);
-    auto [errOn, cutOn] = floorErrorAndCut(vpls, forest, shadowed, on, 400);
+    auto [errOff, cutOff] = floorErrorAndCut(vpls, forest, shadowed, off, 400, 31);
+    auto [errOn, cutOn] = floorErrorAndCut(vpls, forest, shadowed, on, 400, 31);
     ::testing::Test::RecordProperty("mean_error_off", std::to_string(errOff));
     ::testing::Test::RecordProperty("mean_error_on", std::to_string(errOn));
     ::testing::Test::RecordProperty("mean_cut_off", std::to_string(cutOff));
