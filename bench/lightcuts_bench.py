@@ -137,7 +137,7 @@ def vpl_spec(vpls, maxdepth=5):
 
 
 def lc_spec(vpls, maxerror=DEFAULT_MAXERROR, treebuilder=DEFAULT_BUILDER, treeseed=None, adaptiveshadow=None,
-            representative=None, penumbrascale=None):
+            representative=None, penumbrascale=None, estimatelevels=None):
     seed = f' "integer treeseed" [{treeseed}]' if treeseed is not None else ""
     if representative is not None:
         seed += f' "string representative" "{representative}"'
@@ -145,6 +145,8 @@ def lc_spec(vpls, maxerror=DEFAULT_MAXERROR, treebuilder=DEFAULT_BUILDER, treese
         seed += f' "float adaptiveshadow" [{adaptiveshadow}]'
     if penumbrascale is not None:
         seed += f' "float penumbrascale" [{penumbrascale}]'
+    if estimatelevels is not None:
+        seed += f' "integer estimatelevels" [{estimatelevels}]'
     return (f'lightcuts {vpl_params(vpls)} "float maxerror" [{maxerror}] "integer maxcutsize" [{MAXCUTSIZE}] '
             f'"float minerror" [1e-4] "string treebuilder" "{treebuilder}"{seed}')
 

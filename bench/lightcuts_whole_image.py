@@ -5,7 +5,8 @@
 
 bench/lightcuts_bench.py compares lightcuts with vpl on 96x96 crops, since vpl over the whole image costs 15-20
 minutes per scene. This script pays that once: vpl and lightcuts on every pixel of the Cornell box and
-killeroo-simple at 512x512 with 100k VPLs (maxerror 0.04 to 0.01, and 0.02 without penumbra refinement), so the
+killeroo-simple at 512x512 with 100k VPLs (maxerror 0.04 to 0.01, 0.02 without penumbra refinement, and 0.06 to
+0.04 with four representatives per estimate), so the
 speed-up includes what a real render amortizes (VPL generation, tree build, pre-pass) and the accuracy covers every
 pixel. A direct-light-only path render (maxdepth 1) splits the pixels into those that receive no direct light
 (umbra: lit by VPLs of indirect light alone) and the rest. Writes docs/bench/lightcuts_whole_image.md and .json;
@@ -31,8 +32,10 @@ import lightcuts_bench as lb  # noqa: E402  (specs, git and machine info shared 
 SCENE_KEYS = ("cornell", "killeroo")  # the issue's target scenes
 FULL_SIZE = {"res": 512, "vpls": 100000}  # the issue's targets
 QUICK_SIZE = {"res": 64, "vpls": 2000}  # --quick
-# (maxerror, penumbrascale): the default penumbra refinement (None) at five maxerrors, and without it (1) at 0.02.
-RUNS = ((0.04, None), (0.03, None), (0.02, None), (0.015, None), (0.01, None), (0.02, 1))
+# (maxerror, penumbrascale, estimatelevels): the defaults (None) at five maxerrors, without penumbra refinement (1)
+# at 0.02, and estimates from four representatives (estimatelevels 2) at three larger maxerrors.
+RUNS = ((0.04, None, None), (0.03, None, None), (0.02, None, None), (0.015, None, None), (0.01, None, None),
+        (0.02, 1, None), (0.06, None, 2), (0.05, None, 2), (0.04, None, 2))
 DIRECT_SPP = 16  # of the maxdepth-1 path render that finds the pixels without direct light
 TIMING_REPEATS = 2
 
@@ -66,12 +69,15 @@ def run_scene(tools, runner, key, size):
     vsum = tools.run_summary(ref)
     out = {"label": sc["label"], "file": sc["file"], "vpl": vsum, "direct_run": tools.run_summary(direct),
            "lightcuts": []}
-    for me, ps in RUNS:
-        name = f"{key}_whole_lc_me{me}" + ("" if ps is None else f"_ps{ps}")
-        run = runner.render(name, path, lb.lc_spec(vpls, me, penumbrascale=ps), resolution, repeat=TIMING_REPEATS)
+    for me, ps, levels in RUNS:
+        name = (f"{key}_whole_lc_me{me}" + ("" if ps is None else f"_ps{ps}") +
+                ("" if levels is None else f"_el{levels}"))
+        run = runner.render(name, path, lb.lc_spec(vpls, me, penumbrascale=ps, estimatelevels=levels), resolution,
+                            repeat=TIMING_REPEATS)
         st, maps, _ = lb.accuracy_vs_vpl(tools, run, ref_rgb)
         cut = tools.read_channels(run["exr"], ["lightcuts.cutsize"])[..., 0]
-        row = {"maxerror": me, "penumbrascale": ps, **tools.run_summary(run), "accuracy": st,
+        row = {"maxerror": me, "penumbrascale": ps, "estimatelevels": levels, **tools.run_summary(run),
+               "accuracy": st,
                "by_class": by_class(tools, maps["rel"], cut, masks)}
         row["speedup_render"] = ref["stats"]["render_seconds"] / run["stats"]["render_seconds"]
         row["speedup_cpu"] = ref["cpu_seconds"] / run["cpu_seconds"]
@@ -81,9 +87,10 @@ def run_scene(tools, runner, key, size):
 
 
 def setting(row):
-    """The maxerror column: the maxerror, and the penumbrascale when it is not the default."""
-    ps = row.get("penumbrascale")
-    return f"{row['maxerror']}" + ("" if ps is None else f", penumbrascale {ps}")
+    """The maxerror column: the maxerror, and the penumbrascale and estimatelevels when not the defaults."""
+    ps, levels = row.get("penumbrascale"), row.get("estimatelevels")
+    return (f"{row['maxerror']}" + ("" if ps is None else f", penumbrascale {ps}") +
+            ("" if levels is None else f", estimatelevels {levels}"))
 
 
 def pct(x):

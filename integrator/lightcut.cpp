@@ -21,6 +21,9 @@ LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params)
     s.adaptiveShadow = params.getOneFloat("adaptiveshadow", 0.f);
     s.occlusionCulling = params.getOneBool("occlusionculling", true);
     s.penumbraScale = params.getOneFloat("penumbrascale", s.penumbraScale);
+    s.estimateLevels = params.getOneInt("estimatelevels", s.estimateLevels);
+    if (s.estimateLevels != 1 && s.estimateLevels != 2)
+        errorAt(params.locationOf("estimatelevels"), "\"estimatelevels\" must be 1 or 2");
     if (!(s.penumbraScale > 0 && s.penumbraScale <= 1))
         errorAt(params.locationOf("penumbrascale"), "\"penumbrascale\" must be in (0, 1] (1 turns it off)");
     if (!(s.adaptiveShadow >= 0 && s.adaptiveShadow < 1))
@@ -58,7 +61,8 @@ std::string LightcutSettings::toString() const {
            (adaptiveShadow > 0 ? " adaptiveshadow " + std::to_string(adaptiveShadow) : "") +
            (occlusionCulling ? "" : " occlusionculling false") +
            (penumbraScale != LightcutSettings{}.penumbraScale ? " penumbrascale " + std::to_string(penumbraScale)
-                                                               : "");
+                                                              : "") +
+           (estimateLevels != 1 ? " estimatelevels " + std::to_string(estimateLevels) : "");
 }
 
 size_t LightForest::memoryBytes() const {
@@ -175,6 +179,15 @@ struct CutNode {
     uint8_t penumbra;  // generations it and its descendants stay penumbra nodes (0: not one)
     RGB estimate;
     ChildRep child[2];
+    int32_t grandchildren = -1;  // with estimatelevels 2: its GrandchildReps (index into the cut's), or -1
+};
+
+// With estimatelevels 2, for each inner child of a cut node: the representative of the child's child that is
+// not the child's own, evaluated for the node's estimate and reused when the child enters the cut. Kept beside
+// the cut's nodes so that estimatelevels 1 copies no more than before.
+struct GrandchildReps {
+    bool known[2] = {false, false};
+    ChildRep rep[2];
 };
 
 // The heap holds only each node's key and its index among the cut's nodes: refinement moves these 8 bytes
@@ -192,8 +205,10 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     // a thread.
     thread_local std::vector<CutNode> nodes;
     thread_local std::vector<HeapEntry> heap;
+    thread_local std::vector<GrandchildReps> grandchildren;
     nodes.clear();
     heap.clear();
+    grandchildren.clear();
     auto push = [&](const CutNode& n) {
         heap.push_back({n.key, uint32_t(nodes.size())});
         nodes.push_back(n);
@@ -294,7 +309,7 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     // A node entering the cut; `known` is what its parent found for its representative (null for a root), and
     // `parentPenumbra` the parent's penumbra generations.
     auto consider = [&](uint32_t ref, VPLKind kind, const LightTree& tree, const ChildRep* known,
-                        uint8_t parentPenumbra) {
+                        const ChildRep* knownOther, uint8_t parentPenumbra) {
         st.nodesVisited++;
         if (isLeaf(ref)) {
             uint32_t light = leafLight(ref);
@@ -332,6 +347,9 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         }
         CutNode n{bound, bound, ref, uint8_t(kind), 0, RGB(0.f), {}};
         float nodeLum = node.intensity.luminance();
+        auto childIntensity = [&](uint32_t r) {
+            return isLeaf(r) ? vpls_.lights[leafLight(r)].intensity : tree.node(r).intensity;
+        };
         for (int k = 0; k < 2; ++k) {
             uint32_t child = node.child[k];
             bool leafChild = isLeaf(child);
@@ -342,6 +360,12 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
                 n.child[k] = *known;
                 n.child[k].hidden = inner && blocks(knownBlocker, kind, inner, 0);
                 n.child[k].occluded = n.child[k].occluded || n.child[k].hidden;
+            } else if (knownOther) {  // evaluated for the parent's estimate, with the same known blocker
+                n.child[k] = *knownOther;
+                if (n.child[k].blocker != knownBlocker && blocks(n.child[k].blocker, kind, &node, 0)) {
+                    st.clustersCulled++;
+                    return;
+                }
             } else {
                 // The child can contribute at most the node's bound times its share of the intensity.
                 float lum = std::max(0.f, intensity.luminance());
@@ -359,6 +383,37 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             st.clustersCulled++;
             return;
         }
+        if (settings_.estimateLevels == 2) {
+            // Each inner child's share from its own two children's representatives instead (four in all). The
+            // new ray is the one the child would cast on entering the cut, so only nodes that stay in the final
+            // cut pay for it. Every term is still I M G V of a light of the cluster: the bound holds as it is.
+            GrandchildReps grand;
+            n.estimate = RGB(0.f);
+            for (int k = 0; k < 2; ++k) {
+                uint32_t child = node.child[k];
+                if (isLeaf(child) || n.child[k].hidden) {
+                    n.estimate += n.child[k].mg * childIntensity(child) * n.child[k].v;
+                    continue;
+                }
+                const LightTreeNode& c = tree.node(child);
+                for (uint32_t g : c.child) {
+                    const LightTreeNode* gin = isLeaf(g) ? nullptr : &tree.node(g);
+                    uint32_t rep = gin ? gin->representative : leafLight(g);
+                    RGB intensity = childIntensity(g);
+                    if (rep == c.representative) {
+                        n.estimate += n.child[k].mg * intensity * n.child[k].v;
+                        continue;
+                    }
+                    float lum = std::max(0.f, intensity.luminance());
+                    float limit = nodeLum > 0 ? bound * std::min(1.f, lum / nodeLum) : bound;
+                    grand.rep[k] = evalChild(rep, intensity, kind, gin, limit, n.child[k].blocker);
+                    grand.known[k] = true;
+                    n.estimate += grand.rep[k].mg * intensity * grand.rep[k].v;
+                }
+            }
+            n.grandchildren = int32_t(grandchildren.size());
+            grandchildren.push_back(grand);
+        }
         total += n.estimate;
         // Penumbra refinement: one representative visible and the other occluded means the cluster straddles a
         // shadow's edge, where its visibility is the least certain part of its estimate; it and its children
@@ -370,7 +425,7 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
     };
     for (int k = 0; k < kVPLKindCount; ++k) {
         const LightTree& t = forest_.trees[size_t(k)];
-        if (!t.empty()) consider(t.root(), VPLKind(k), t, nullptr, 0);
+        if (!t.empty()) consider(t.root(), VPLKind(k), t, nullptr, nullptr, 0);
     }
     while (!heap.empty()) {
         const HeapEntry& top = heap.front();
@@ -381,7 +436,10 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         total -= n.estimate;
         const LightTree& t = forest_.trees[n.kind];
         const LightTreeNode& node = t.node(n.ref);
-        for (int k = 0; k < 2; ++k) consider(node.child[k], VPLKind(n.kind), t, &n.child[k], n.penumbra);
+        // A copy, as for the node: consider() appends to `grandchildren`.
+        GrandchildReps g = n.grandchildren >= 0 ? grandchildren[size_t(n.grandchildren)] : GrandchildReps{};
+        for (int k = 0; k < 2; ++k)
+            consider(node.child[k], VPLKind(n.kind), t, &n.child[k], g.known[k] ? &g.rep[k] : nullptr, n.penumbra);
     }
     st.cutSize += int(heap.size());
     st.errorBound = skippedLeafBound;

@@ -52,6 +52,7 @@ struct LightcutSettings {
     float adaptiveShadow = 0;
     bool occlusionCulling = true;
     float penumbraScale = 0.25f;  // (0, 1]: 1 refines penumbra nodes like any other
+    int estimateLevels = 1;       // 1: a node's estimate from its children's representatives; 2: grandchildren's
     static LightcutSettings fromParams(const ParameterDictionary& params);
     std::string toString() const;
 };

@@ -156,6 +156,28 @@ TEST(Lightcut, ErrorFollowsMaxErrorAndCutsStaySmall) {
     EXPECT_LT(meanCut[0], 1000.0);
 }
 
+// estimatelevels 2 estimates each cut node from its four grandchildren's representatives instead of its two
+// children's: the same bounds refine the same cut, and the estimate comes closer to the exact sum, in the open and
+// behind a blocker, every cut staying within its bound (checked in floorErrorAndCut). Measured: mean error
+// 1.71% -> 1.06% in the open (cut 112.2 -> 112.8), 1.57% -> 0.76% behind the blocker (360.7 -> 362.0).
+TEST(Lightcut, FourRepresentativesLowerTheErrorOfTheSameCut) {
+    VPLSet vpls = sceneVPLs(6000, 17);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 2, RepresentativeChoice::Central);
+    LightcutSettings two, four;
+    four.estimateLevels = 2;
+    test::MockHost open, shadowed;
+    shadowed.blockerZ = 1.f;
+    shadowed.blockerHalfWidth = 0.7f;
+    for (const test::MockHost* host : {&open, &shadowed}) {
+        auto [errTwo, cutTwo] = floorErrorAndCut(vpls, forest, *host, two, 300, 41);
+        auto [errFour, cutFour] = floorErrorAndCut(vpls, forest, *host, four, 300, 41);
+        std::printf("%s: two representatives error %.4f%%, cut %.1f; four: %.4f%%, cut %.1f\n",
+                    host == &open ? "open" : "shadowed", errTwo * 100, cutTwo, errFour * 100, cutFour);
+        EXPECT_LT(errFour, 0.8 * errTwo);
+        EXPECT_NEAR(cutFour, cutTwo, 0.05 * cutTwo);
+    }
+}
+
 // Penumbra refinement: clusters whose two representatives disagree on visibility (and their children) are
 // refined to penumbrascale times the threshold. With the blocker that refines further and lowers the error,
 // every cut staying within its bound; without it no representatives disagree, so it changes nothing. That it

@@ -64,15 +64,16 @@ TEST(LightcutSettings, Defaults) {
     EXPECT_EQ(s.adaptiveShadow, 0.f);
     EXPECT_TRUE(s.occlusionCulling);
     EXPECT_EQ(s.penumbraScale, 0.25f);
+    EXPECT_EQ(s.estimateLevels, 1);
 }
 
 TEST(LightcutSettings, ReadsEveryParameter) {
-    ParameterDictionary dict(
-        {floatParam("maxerror", 0.01f, 3), intParam("maxcutsize", 50, 4), floatParam("minerror", 0.f, 5),
-         stringParam("treebuilder", "topdown", 6), stringParam("representative", "random", 7),
-         intParam("treeseed", 9, 8), floatParam("adaptiveshadow", 0.25f, 9),
-         boolParam("occlusionculling", false, 10), floatParam("penumbrascale", 1.f, 11)},
-        kLoc);
+    ParameterDictionary dict({floatParam("maxerror", 0.01f, 3), intParam("maxcutsize", 50, 4),
+                              floatParam("minerror", 0.f, 5), stringParam("treebuilder", "topdown", 6),
+                              stringParam("representative", "random", 7), intParam("treeseed", 9, 8),
+                              floatParam("adaptiveshadow", 0.25f, 9), boolParam("occlusionculling", false, 10),
+                              floatParam("penumbrascale", 1.f, 11), intParam("estimatelevels", 2, 12)},
+                             kLoc);
     LightcutSettings s = LightcutSettings::fromParams(dict);
     EXPECT_EQ(s.maxError, 0.01f);
     EXPECT_EQ(s.maxCutSize, 50);
@@ -83,7 +84,9 @@ TEST(LightcutSettings, ReadsEveryParameter) {
     EXPECT_EQ(s.adaptiveShadow, 0.25f);
     EXPECT_FALSE(s.occlusionCulling);
     EXPECT_EQ(s.penumbraScale, 1.f);
+    EXPECT_EQ(s.estimateLevels, 2);
     EXPECT_NE(s.toString().find("penumbrascale 1"), std::string::npos);
+    EXPECT_NE(s.toString().find("estimatelevels 2"), std::string::npos);
     EXPECT_NE(s.toString().find("representative random"), std::string::npos);
     EXPECT_NE(s.toString().find("occlusionculling false"), std::string::npos);
 }
@@ -99,6 +102,9 @@ TEST(LightcutSettings, BadValuesFailAtTheirLine) {
     EXPECT_EQ(errorLine({floatParam("adaptiveshadow", 1.f, 10)}), 10);
     EXPECT_EQ(errorLine({floatParam("penumbrascale", 0.f, 12)}), 12);
     EXPECT_EQ(errorLine({floatParam("penumbrascale", 1.5f, 13)}), 13);
+    EXPECT_EQ(errorLine({intParam("estimatelevels", 0, 14)}), 14);
+    EXPECT_EQ(errorLine({intParam("estimatelevels", 3, 15)}, &msg), 15);
+    EXPECT_NE(msg.find("1 or 2"), std::string::npos) << msg;
     EXPECT_EQ(errorLine({stringParam("representative", "random", 3), intParam("treeseed", -2, 11)}), 11);
 }
 
