@@ -5,7 +5,7 @@
 
 bench/lightcuts_bench.py compares lightcuts with vpl on 96x96 crops, since vpl over the whole image costs 15-20
 minutes per scene. This script pays that once: vpl and lightcuts on every pixel of the Cornell box and
-killeroo-simple at 512x512 with 100k VPLs (maxerror 0.04 to 0.01, 0.02 without penumbra refinement, and 0.06 to
+killeroo-simple at 512x512 with 100k VPLs (maxerror 0.04 to 0.01, 0.02 without penumbra refinement, and 0.07 to
 0.04 with four representatives per estimate), so the
 speed-up includes what a real render amortizes (VPL generation, tree build, pre-pass) and the accuracy covers every
 pixel. A direct-light-only path render (maxdepth 1) splits the pixels into those that receive no direct light
@@ -33,9 +33,9 @@ SCENE_KEYS = ("cornell", "killeroo")  # the issue's target scenes
 FULL_SIZE = {"res": 512, "vpls": 100000}  # the targets
 QUICK_SIZE = {"res": 64, "vpls": 2000}  # --quick
 # (maxerror, penumbrascale, estimatelevels): the defaults (None) at five maxerrors, without penumbra refinement (1)
-# at 0.02, and estimates from four representatives (estimatelevels 2) at three larger maxerrors.
+# at 0.02, and estimates from four representatives (estimatelevels 2) at four larger maxerrors.
 RUNS = ((0.04, None, None), (0.03, None, None), (0.02, None, None), (0.015, None, None), (0.01, None, None),
-        (0.02, 1, None), (0.06, None, 2), (0.05, None, 2), (0.04, None, 2))
+        (0.02, 1, None), (0.07, None, 2), (0.06, None, 2), (0.05, None, 2), (0.04, None, 2))
 DIRECT_SPP = 16  # of the maxdepth-1 path render that finds the pixels without direct light
 TIMING_REPEATS = 2
 

@@ -383,6 +383,10 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             st.clustersCulled++;
             return;
         }
+        // Whether some representative's light is visible and another's occluded (a representative's ray that
+        // reaches its light never has a blocker, so these are two different representatives).
+        bool anyVisible = n.child[0].v > 0 || n.child[1].v > 0;
+        bool anyOccluded = n.child[0].occluded || n.child[1].occluded;
         if (settings_.estimateLevels == 2) {
             // Each inner child's share from its own two children's representatives instead (four in all). The
             // new ray is the one the child would cast on entering the cut, so only nodes that stay in the final
@@ -409,16 +413,18 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
                     grand.rep[k] = evalChild(rep, intensity, kind, gin, limit, n.child[k].blocker);
                     grand.known[k] = true;
                     n.estimate += grand.rep[k].mg * intensity * grand.rep[k].v;
+                    anyVisible |= grand.rep[k].v > 0;
+                    anyOccluded |= grand.rep[k].occluded;
                 }
             }
             n.grandchildren = int32_t(grandchildren.size());
             grandchildren.push_back(grand);
         }
         total += n.estimate;
-        // Penumbra refinement: one representative visible and the other occluded means the cluster straddles a
+        // Penumbra refinement: one representative visible and another occluded means the cluster straddles a
         // shadow's edge, where its visibility is the least certain part of its estimate; it and its children
         // are refined down to penumbrascale times the threshold (the bound criterion still holds for all).
-        bool straddles = (n.child[0].v > 0 && n.child[1].occluded) || (n.child[1].v > 0 && n.child[0].occluded);
+        bool straddles = anyVisible && anyOccluded;
         n.penumbra = straddles ? kPenumbraGenerations : uint8_t(parentPenumbra > 0 ? parentPenumbra - 1 : 0);
         if (n.penumbra > 0) n.key = bound / settings_.penumbraScale;
         push(n);

@@ -159,12 +159,15 @@ TEST(Lightcut, ErrorFollowsMaxErrorAndCutsStaySmall) {
 // estimatelevels 2 estimates each cut node from its four grandchildren's representatives instead of its two
 // children's: the same bounds refine the same cut, and the estimate comes closer to the exact sum, in the open and
 // behind a blocker, every cut staying within its bound (checked in floorErrorAndCut). Measured: mean error
-// 1.71% -> 1.06% in the open (cut 112.2 -> 112.8), 1.57% -> 0.76% behind the blocker (360.7 -> 362.0).
+// 1.71% -> 1.06% in the open (cut 112.2 -> 112.8), 2.01% -> 0.89% behind the blocker (325.0 -> 326.7).
 TEST(Lightcut, FourRepresentativesLowerTheErrorOfTheSameCut) {
     VPLSet vpls = sceneVPLs(6000, 17);
     LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 2, RepresentativeChoice::Central);
     LightcutSettings two, four;
     four.estimateLevels = 2;
+    // Without penumbra refinement, which four representatives trigger more often, the cuts are those of the
+    // bounds alone.
+    two.penumbraScale = four.penumbraScale = 1.f;
     test::MockHost open, shadowed;
     shadowed.blockerZ = 1.f;
     shadowed.blockerHalfWidth = 0.7f;

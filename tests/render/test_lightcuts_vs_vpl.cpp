@@ -110,8 +110,8 @@ TEST(LightcutsVsVPL, PenumbraRefinementBuysMoreAccuracyPerNodeThanALowerMaxError
 // Four representatives per estimate (estimatelevels 2) buy accuracy with rays instead of nodes: on the Cornell
 // box at maxerror 0.04 they put at least as many pixels within 2% of vpl as two representatives at 0.02, with
 // fewer nodes visited (no more than 80%); on the coated-gold killeroos (glossy lobes, occlusion culling, occluder
-// patches) they stay within their error bounds. Measured in the Release build: 99.83% within 2% with 227 nodes
-// and 314 shadow rays per point, against 99.71% with 341 nodes and 269 rays.
+// patches) they stay within their error bounds. Measured in the Release build: 99.98% within 2% with 236 nodes
+// and 325 shadow rays per point, against 99.71% with 341 nodes and 269 rays.
 TEST(LightcutsVsVPL, FourRepresentativesBuyAccuracyAtAHigherMaxError) {
     const std::string vpls = " \"integer vpls\" [4000] \"integer vplseed\" [3]";
     const std::string cornell = "scenes/cornell-box/scene-v4.pbrt";
