@@ -306,7 +306,8 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         c.occluded = c.v == 0 || c.hidden;
         return c;
     };
-    // A node entering the cut; `known` is what its parent found for its representative (null for a root), and
+    // A node entering the cut; `known` is what its parent found for its representative (null for a root),
+    // `knownOther` (estimatelevels 2) what the parent found for its other child's representative, and
     // `parentPenumbra` the parent's penumbra generations.
     auto consider = [&](uint32_t ref, VPLKind kind, const LightTree& tree, const ChildRep* known,
                         const ChildRep* knownOther, uint8_t parentPenumbra) {

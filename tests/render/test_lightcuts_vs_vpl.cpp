@@ -84,27 +84,43 @@ TEST(LightcutsVsVPL, CoatedConductorPixelsWithinTheirErrorBoundOfBruteForce) {
     expectWithinBoundsOfBruteForce("scenes/killeroos/killeroo-coated-gold.pbrt", 48);
 }
 
-// Penumbra refinement spends a cut better than a lower maxerror: on the Cornell box (whose boxes' shadows and
-// unlit ceiling take most of the pixels over 2%), the default penumbrascale at maxerror 0.02 visits fewer nodes
-// than penumbrascale 1 at 0.017 and puts at least as many pixels within 2% of vpl. Measured in the Release
-// build: 344 nodes per point and 99.71% against 355 and 99.44% (99.15% without the refinement at 0.02); the
-// RelWithDebInfo build renders slightly different VPLs and gives 347 and 99.83% against 359 and 99.83%. Both
-// stay within their error bounds.
-TEST(LightcutsVsVPL, PenumbraRefinementBuysMoreAccuracyPerNodeThanALowerMaxError) {
+// The default lightcuts and a variant (`variantParams` added) on the Cornell box, 64x64, 4000 VPLs: both
+// within their error bounds of vpl; their accuracy and nodes visited per point, printed.
+struct VariantComparison {
+    RenderResult base, variant;
+    PixelAccuracy accBase{}, accVariant{};
+    double nodesBase = 0, nodesVariant = 0;
+};
+static VariantComparison compareWithDefaultOnCornellBox(const std::string& variantParams,
+                                                        const std::string& what) {
     const std::string file = "scenes/cornell-box/scene-v4.pbrt";
     const std::string vpls = " \"integer vpls\" [4000] \"integer vplseed\" [3]";
     RenderResult ref = renderAt(file, 64, "vpl" + vpls);
-    RenderResult on = renderAt(file, 64, "lightcuts" + vpls);
-    RenderResult lower =
-        renderAt(file, 64, "lightcuts" + vpls + " \"float maxerror\" [0.017] \"float penumbrascale\" [1]");
-    PixelAccuracy accOn = expectPixelsWithinTheirBounds(on, ref, "penumbrascale 0.25");
-    PixelAccuracy accLower = expectPixelsWithinTheirBounds(lower, ref, "maxerror 0.017, penumbrascale 1");
-    double nodesOn = on.stats.number("nodes_visited_per_shading_point");
-    double nodesLower = lower.stats.number("nodes_visited_per_shading_point");
-    std::printf("penumbrascale 0.25: %.2f%% within 2%%, %.0f nodes; maxerror 0.017 alone: %.2f%%, %.0f nodes\n",
-                100 * accOn.shareWithin2Percent, nodesOn, 100 * accLower.shareWithin2Percent, nodesLower);
-    EXPECT_LT(nodesOn, nodesLower);
-    EXPECT_GE(accOn.shareWithin2Percent, accLower.shareWithin2Percent);
+    VariantComparison c;
+    c.base = renderAt(file, 64, "lightcuts" + vpls);
+    c.variant = renderAt(file, 64, "lightcuts" + vpls + variantParams);
+    c.accBase = expectPixelsWithinTheirBounds(c.base, ref, "defaults");
+    c.accVariant = expectPixelsWithinTheirBounds(c.variant, ref, what);
+    c.nodesBase = c.base.stats.number("nodes_visited_per_shading_point");
+    c.nodesVariant = c.variant.stats.number("nodes_visited_per_shading_point");
+    std::printf("defaults: %.2f%% within 2%%, %.0f nodes, %.0f rays; %s: %.2f%%, %.0f nodes, %.0f rays\n",
+                100 * c.accBase.shareWithin2Percent, c.nodesBase,
+                c.base.stats.number("shadow_rays_per_shading_point"), what.c_str(),
+                100 * c.accVariant.shareWithin2Percent, c.nodesVariant,
+                c.variant.stats.number("shadow_rays_per_shading_point"));
+    return c;
+}
+
+// Penumbra refinement spends a cut better than a lower maxerror: on the Cornell box (whose boxes' shadows and
+// unlit ceiling take most of the pixels over 2%), the default penumbrascale at maxerror 0.02 visits fewer nodes
+// than penumbrascale 1 at 0.017 and puts at least as many pixels within 2% of vpl. Measured in the Release
+// build (at 313693a): 341 nodes per point and 99.71% against 352 and 99.44%; the ASan build (clang) renders
+// slightly different VPLs. Both stay within their error bounds.
+TEST(LightcutsVsVPL, PenumbraRefinementBuysMoreAccuracyPerNodeThanALowerMaxError) {
+    VariantComparison c = compareWithDefaultOnCornellBox(" \"float maxerror\" [0.017] \"float penumbrascale\" [1]",
+                                                         "maxerror 0.017, penumbrascale 1");
+    EXPECT_LT(c.nodesBase, c.nodesVariant);
+    EXPECT_GE(c.accBase.shareWithin2Percent, c.accVariant.shareWithin2Percent);
 }
 
 // Four representatives per estimate (estimatelevels 2) buy accuracy with rays instead of nodes: on the Cornell
@@ -113,26 +129,14 @@ TEST(LightcutsVsVPL, PenumbraRefinementBuysMoreAccuracyPerNodeThanALowerMaxError
 // patches) they stay within their error bounds. Measured in the Release build: 99.98% within 2% with 236 nodes
 // and 325 shadow rays per point, against 99.71% with 341 nodes and 269 rays.
 TEST(LightcutsVsVPL, FourRepresentativesBuyAccuracyAtAHigherMaxError) {
-    const std::string vpls = " \"integer vpls\" [4000] \"integer vplseed\" [3]";
-    const std::string cornell = "scenes/cornell-box/scene-v4.pbrt";
-    RenderResult ref = renderAt(cornell, 64, "vpl" + vpls);
-    RenderResult two = renderAt(cornell, 64, "lightcuts" + vpls);
-    RenderResult four =
-        renderAt(cornell, 64, "lightcuts" + vpls + " \"float maxerror\" [0.04] \"integer estimatelevels\" [2]");
-    PixelAccuracy accTwo = expectPixelsWithinTheirBounds(two, ref, "estimatelevels 1, maxerror 0.02");
-    PixelAccuracy accFour = expectPixelsWithinTheirBounds(four, ref, "estimatelevels 2, maxerror 0.04");
-    double nodesTwo = two.stats.number("nodes_visited_per_shading_point");
-    double nodesFour = four.stats.number("nodes_visited_per_shading_point");
-    std::printf(
-        "estimatelevels 1 at 0.02: %.2f%% within 2%%, %.0f nodes, %.0f rays; 2 at 0.04: %.2f%%, %.0f nodes, "
-        "%.0f rays\n",
-        100 * accTwo.shareWithin2Percent, nodesTwo, two.stats.number("shadow_rays_per_shading_point"),
-        100 * accFour.shareWithin2Percent, nodesFour, four.stats.number("shadow_rays_per_shading_point"));
-    EXPECT_GE(accFour.shareWithin2Percent, accTwo.shareWithin2Percent);
-    EXPECT_LT(nodesFour, 0.8 * nodesTwo);
+    VariantComparison c = compareWithDefaultOnCornellBox(
+        " \"float maxerror\" [0.04] \"integer estimatelevels\" [2]", "estimatelevels 2, maxerror 0.04");
+    EXPECT_GE(c.accVariant.shareWithin2Percent, c.accBase.shareWithin2Percent);
+    EXPECT_LT(c.nodesVariant, 0.8 * c.nodesBase);
     // The child's new ray is reused when the child enters the cut (without that reuse: 1.8x).
-    EXPECT_LT(four.stats.number("shadow_rays"), 1.3 * two.stats.number("shadow_rays"));
+    EXPECT_LT(c.variant.stats.number("shadow_rays"), 1.3 * c.base.stats.number("shadow_rays"));
 
+    const std::string vpls = " \"integer vpls\" [4000] \"integer vplseed\" [3]";
     const std::string gold = "scenes/killeroos/killeroo-coated-gold.pbrt";
     RenderResult goldRef = renderAt(gold, 48, "vpl" + vpls);
     RenderResult goldFour = renderAt(gold, 48, "lightcuts" + vpls + " \"integer estimatelevels\" [2]");

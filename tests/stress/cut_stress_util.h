@@ -121,7 +121,8 @@ inline std::vector<std::array<double, 3>> bruteForce(const VPLSet& vpls, const s
 
 inline double luminance(const std::array<double, 3>& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 
-// Builds the forest with `builder`, validates every tree, and evaluates a cut at every receiver: finite, >= 0,
+// Builds the forest with `builder`, validates every tree, and evaluates a cut at every receiver (with
+// estimatelevels 1 and 2; `base` gives the other settings): finite, >= 0,
 // and |lum(cut) - lum(brute)| <= errorBound (the estimate and the truth of every cluster of the cut lie in
 // [0, its bound]) plus float tolerance: 0.1% of the bound (the bound is rounded outward, but the estimate is a
 // float sum) and 1e-5 of the brute-force value (float accumulation over a cut of <= 1000 terms).
@@ -146,34 +147,42 @@ inline CutCaseResult checkCuts(const VPLSet& vpls, const std::vector<Receiver>& 
     std::vector<std::array<double, 3>> brute = bruteForce(vpls, rs, host);
     LightForest forest = LightForest::build(vpls, builder, 7);
     for (int k = 0; k < kVPLKindCount; ++k) EXPECT_EQ(forest.trees[size_t(k)].validate(vpls), "") << "kind " << k;
-    LightcutSettings s = base;
-    s.builder = builder;
-    LightcutEvaluator cuts(vpls, forest, host, s, 0.f);
-    double cutSum = 0, bruteSum = 0;
-    for (size_t i = 0; i < rs.size(); ++i) {
-        ReceiverShading shading(rs[i]);
-        const ShadingPoint& sp = shading.sp;
-        CutStats st;
-        RGB est = cuts.evaluate(sp, &st);
-        EXPECT_TRUE(finiteNonNegative(est)) << "point " << i << ": " << est.r << " " << est.g << " " << est.b;
-        EXPECT_TRUE(std::isfinite(st.errorBound) && st.errorBound >= 0)
-            << "point " << i << ": bound " << st.errorBound;
-        EXPECT_LE(st.cutSize, s.maxCutSize) << "point " << i;
-        double truth = luminance(brute[i]);
-        double err = std::abs(double(est.luminance()) - truth);
-        double allowed = double(st.errorBound) * 1.001 + 1e-5 * truth;
-        bool ok = err <= allowed;
-        res.violations += !ok;
-        EXPECT_TRUE(ok) << "point " << i << " (" << rs[i].p.x << ", " << rs[i].p.y << ", " << rs[i].p.z
-                        << "): cut " << est.luminance() << ", brute " << truth << ", error " << err
-                        << " > bound " << st.errorBound << " (cut size " << st.cutSize << ")";
-        if (st.errorBound > 0) res.worstRatio = std::max(res.worstRatio, err / st.errorBound);
-        cutSum += st.cutSize;
-        bruteSum += truth;
-        ++res.points;
+    // Both estimators (two and four representatives per node) must stay within the same bounds.
+    for (int levels = 1; levels <= 2; ++levels) {
+        LightcutSettings s = base;
+        s.builder = builder;
+        s.estimateLevels = levels;
+        LightcutEvaluator cuts(vpls, forest, host, s, 0.f);
+        double cutSum = 0, bruteSum = 0;
+        for (size_t i = 0; i < rs.size(); ++i) {
+            ReceiverShading shading(rs[i]);
+            const ShadingPoint& sp = shading.sp;
+            CutStats st;
+            RGB est = cuts.evaluate(sp, &st);
+            EXPECT_TRUE(finiteNonNegative(est))
+                << "estimatelevels " << levels << ", point " << i << ": " << est.r << " " << est.g << " " << est.b;
+            EXPECT_TRUE(std::isfinite(st.errorBound) && st.errorBound >= 0)
+                << "estimatelevels " << levels << ", point " << i << ": bound " << st.errorBound;
+            EXPECT_LE(st.cutSize, s.maxCutSize) << "estimatelevels " << levels << ", point " << i;
+            double truth = luminance(brute[i]);
+            double err = std::abs(double(est.luminance()) - truth);
+            double allowed = double(st.errorBound) * 1.001 + 1e-5 * truth;
+            bool ok = err <= allowed;
+            res.violations += !ok;
+            EXPECT_TRUE(ok) << "estimatelevels " << levels << ", point " << i << " (" << rs[i].p.x << ", "
+                            << rs[i].p.y << ", " << rs[i].p.z << "): cut " << est.luminance() << ", brute "
+                            << truth << ", error " << err << " > bound " << st.errorBound << " (cut size "
+                            << st.cutSize << ")";
+            if (st.errorBound > 0) res.worstRatio = std::max(res.worstRatio, err / st.errorBound);
+            cutSum += st.cutSize;
+            bruteSum += truth;
+            ++res.points;
+        }
+        if (levels == 1) {  // the default estimator's figures
+            res.meanCutSize = cutSum / std::max<size_t>(1, rs.size());
+            res.meanBrute = bruteSum / std::max<size_t>(1, rs.size());
+        }
     }
-    res.meanCutSize = cutSum / std::max(1, res.points);
-    res.meanBrute = bruteSum / std::max(1, res.points);
     ::testing::Test::RecordProperty("worst_error_over_bound", std::to_string(res.worstRatio));
     ::testing::Test::RecordProperty("mean_cut_size", std::to_string(res.meanCutSize));
     std::printf("[stress] worst |cut - brute| / bound %.4g, mean cut size %.1f, mean brute luminance %.4g, "

@@ -92,13 +92,19 @@ inline BoundCheck expectWithinErrorBound(const RenderResult& lc, const RenderRes
     return b;
 }
 
-// Renders with vpl and lightcuts (same VPL parameters), checks both images and the bound relation.
+// Renders with vpl and lightcuts (same VPL parameters), checks both images and the bound relation; lightcuts
+// also with four representatives per estimate (estimatelevels 2), which must keep the same relation. Returns the
+// check of the default lightcuts render.
 inline BoundCheck checkLightcutsAgainstVPL(const std::string& scene, const std::string& vplParams,
                                            const std::string& what, const std::string& lightcutsParams = "") {
     RenderResult vpl = renderStress(scene, "vpl " + vplParams);
     RenderResult lc = renderStress(scene, "lightcuts " + vplParams + " " + lightcutsParams);
+    RenderResult four =
+        renderStress(scene, "lightcuts " + vplParams + " " + lightcutsParams + " \"integer estimatelevels\" [2]");
     expectValidImage(vpl, what + " vpl");
     expectValidImage(lc, what + " lightcuts");
+    expectValidImage(four, what + " lightcuts estimatelevels 2");
+    expectWithinErrorBound(four, vpl, what + "_estimatelevels2");
     return expectWithinErrorBound(lc, vpl, what);
 }
 
