@@ -6,9 +6,8 @@
 bench/lightcuts_bench.py compares lightcuts with vpl on 96x96 crops, since vpl over the whole image costs 15-20
 minutes per scene. This script pays that once: vpl and lightcuts on every pixel of the Cornell box and
 killeroo-simple at 512x512 with 100k VPLs (maxerror 0.04 to 0.01, 0.02 without penumbra refinement, and 0.07 to
-0.04 with four representatives per estimate), so the
-speed-up includes what a real render amortizes (VPL generation, tree build, pre-pass) and the accuracy covers every
-pixel. A direct-light-only path render (maxdepth 1) splits the pixels into those that receive no direct light
+0.04 with four representatives per estimate), so the speed-up includes what a real render amortizes (VPL
+generation, tree build, pre-pass) and the accuracy covers every pixel. A direct-light-only path render (maxdepth 1) splits the pixels into those that receive no direct light
 (umbra: lit by VPLs of indirect light alone) and the rest. Writes docs/bench/lightcuts_whole_image.md and .json;
 images go to bench/out/lightcuts-whole/.
 

@@ -121,11 +121,11 @@ inline std::vector<std::array<double, 3>> bruteForce(const VPLSet& vpls, const s
 
 inline double luminance(const std::array<double, 3>& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 
-// Builds the forest with `builder`, validates every tree, and evaluates a cut at every receiver (with
-// estimatelevels 1 and 2; `base` gives the other settings): finite, >= 0,
-// and |lum(cut) - lum(brute)| <= errorBound (the estimate and the truth of every cluster of the cut lie in
-// [0, its bound]) plus float tolerance: 0.1% of the bound (the bound is rounded outward, but the estimate is a
-// float sum) and 1e-5 of the brute-force value (float accumulation over a cut of <= 1000 terms).
+// Builds the forest with `builder`, validates every tree, and evaluates a cut at every receiver, with
+// estimatelevels 1 and 2 (`base` gives the other settings): finite, >= 0, and |lum(cut) - lum(brute)| <=
+// errorBound (the estimate and the truth of every cluster of the cut lie in [0, its bound]) plus float
+// tolerance: 0.1% of the bound (the bound is rounded outward, but the estimate is a float sum) and 1e-5 of the
+// brute-force value (float accumulation over a cut of <= 1000 terms).
 inline CutCaseResult checkCuts(const VPLSet& vpls, const std::vector<Receiver>& rs, const ManyLightHost& host,
                                TreeBuilder builder, const LightcutSettings& base = LightcutSettings()) {
     CutCaseResult res;
