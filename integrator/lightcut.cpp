@@ -170,7 +170,8 @@ struct ChildRep {
 constexpr uint8_t kPenumbraGenerations = 2;
 
 // An inner node of the cut. Its estimate is the sum over its two children of I_child * M G V(child's
-// representative): two representatives per cluster, each with its own shadow ray (see lightcut.h).
+// representative): two representatives per cluster, each with its own shadow ray (four with estimatelevels 2;
+// see lightcut.h).
 struct CutNode {
     float bound;
     float key;  // the refinement order: the bound, divided by penumbrascale for penumbra nodes

@@ -21,15 +21,19 @@
 // | occlusion-    | bool    | true     | a cluster wholly inside the shadow volume of a triangle that blocked |
 // | culling       |         |          | one of the cut's rays (directional lights: its cone of directions)   |
 // |               |         |          | is occluded: V = 0, bound 0, no more rays                           |
-// | penumbrascale | float   | 0.25     | a node whose two representatives disagree on visibility, and its     |
+// | penumbrascale | float   | 0.25     | a node whose representatives disagree on visibility, and its         |
 // |               |         |          | children, are refined to this fraction of the threshold (1: off)     |
+// | estimate-     | integer | 1        | 1: a node's estimate from its two children's representatives; 2:     |
+// | levels        |         |          | from its four grandchildren's (more accurate; same bounds)           |
 //
 // A cluster's estimate is the sum over its two children of I_child * M G V(child's representative), one
 // shadow ray per child: the paper's M G V I_C taken at two points of the cluster (Walter et al. 2005 use one).
 // The node's own representative is one of the two, so its parent's ray is reused and a refinement still casts
 // one new ray per inner child. The estimate stays within [0, bound], so the error bound holds as in the
 // paper. On 128x128 whole images (100k VPLs, maxerror 0.02) it put 98.8% of the Cornell box's pixels within
-// 2% of vpl, against 82.5% with one representative (docs/lightcuts.md).
+// 2% of vpl, against 82.5% with one representative (docs/lightcuts.md). With estimatelevels 2 each inner
+// child's share comes from its own two children's representatives instead; the new ray is the one that child
+// casts on entering the cut, kept and reused then, so the estimate costs one more ray per node of the final cut.
 #pragma once
 
 #include <array>
