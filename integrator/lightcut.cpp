@@ -349,37 +349,37 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
         }
         CutNode n{bound, bound, ref, uint8_t(kind), 0, RGB(0.f), {}};
         float nodeLum = node.intensity.luminance();
-        auto childIntensity = [&](uint32_t r) {
+        auto intensityOf = [&](uint32_t r) {
             return isLeaf(r) ? vpls_.lights[leafLight(r)].intensity : tree.node(r).intensity;
         };
+        // A subcluster of intensity I contributes at most the node's bound times its share of the intensity.
+        auto boundShare = [&](const RGB& intensity) {
+            float lum = std::max(0.f, intensity.luminance());
+            return nodeLum > 0 ? bound * std::min(1.f, lum / nodeLum) : bound;
+        };
+        RGB share[2];  // each child's part of the estimate
         for (int k = 0; k < 2; ++k) {
             uint32_t child = node.child[k];
-            bool leafChild = isLeaf(child);
-            const LightTreeNode* inner = leafChild ? nullptr : &tree.node(child);
+            const LightTreeNode* inner = isLeaf(child) ? nullptr : &tree.node(child);
             uint32_t rep = inner ? inner->representative : leafLight(child);
-            RGB intensity = inner ? inner->intensity : vpls_.lights[rep].intensity;
+            RGB intensity = intensityOf(child);
             if (known && rep == node.representative) {
                 n.child[k] = *known;
                 n.child[k].hidden = inner && blocks(knownBlocker, kind, inner, 0);
                 n.child[k].occluded = n.child[k].occluded || n.child[k].hidden;
-            } else if (knownOther) {  // evaluated for the parent's estimate, with the same known blocker
-                n.child[k] = *knownOther;
-                if (n.child[k].blocker != knownBlocker && blocks(n.child[k].blocker, kind, &node, 0)) {
-                    st.clustersCulled++;
-                    return;
-                }
             } else {
-                // The child can contribute at most the node's bound times its share of the intensity.
-                float lum = std::max(0.f, intensity.luminance());
-                float limit = nodeLum > 0 ? bound * std::min(1.f, lum / nodeLum) : bound;
-                n.child[k] = evalChild(rep, intensity, kind, inner, limit, knownBlocker);
+                // With knownOther, evaluated for the parent's estimate with the same known blocker.
+                n.child[k] = knownOther
+                                 ? *knownOther
+                                 : evalChild(rep, intensity, kind, inner, boundShare(intensity), knownBlocker);
                 // A new blocker that hides the whole cluster: it leaves the cut.
                 if (n.child[k].blocker != knownBlocker && blocks(n.child[k].blocker, kind, &node, 0)) {
                     st.clustersCulled++;
                     return;
                 }
             }
-            n.estimate += n.child[k].mg * intensity * n.child[k].v;
+            share[k] = n.child[k].mg * intensity * n.child[k].v;
+            n.estimate += share[k];
         }
         if (n.child[0].hidden && n.child[1].hidden) {  // both halves proven occluded, by different blockers
             st.clustersCulled++;
@@ -398,21 +398,19 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
             for (int k = 0; k < 2; ++k) {
                 uint32_t child = node.child[k];
                 if (isLeaf(child) || n.child[k].hidden) {
-                    n.estimate += n.child[k].mg * childIntensity(child) * n.child[k].v;
+                    n.estimate += share[k];
                     continue;
                 }
                 const LightTreeNode& c = tree.node(child);
                 for (uint32_t g : c.child) {
                     const LightTreeNode* gin = isLeaf(g) ? nullptr : &tree.node(g);
                     uint32_t rep = gin ? gin->representative : leafLight(g);
-                    RGB intensity = childIntensity(g);
+                    RGB intensity = intensityOf(g);
                     if (rep == c.representative) {
                         n.estimate += n.child[k].mg * intensity * n.child[k].v;
                         continue;
                     }
-                    float lum = std::max(0.f, intensity.luminance());
-                    float limit = nodeLum > 0 ? bound * std::min(1.f, lum / nodeLum) : bound;
-                    grand.rep[k] = evalChild(rep, intensity, kind, gin, limit, n.child[k].blocker);
+                    grand.rep[k] = evalChild(rep, intensity, kind, gin, boundShare(intensity), n.child[k].blocker);
                     grand.known[k] = true;
                     n.estimate += grand.rep[k].mg * intensity * grand.rep[k].v;
                     anyVisible |= grand.rep[k].v > 0;
