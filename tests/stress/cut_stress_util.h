@@ -153,26 +153,25 @@ inline CutCaseResult checkCuts(const VPLSet& vpls, const std::vector<Receiver>& 
         s.builder = builder;
         s.estimateLevels = levels;
         LightcutEvaluator cuts(vpls, forest, host, s, 0.f);
+        SCOPED_TRACE("estimatelevels " + std::to_string(levels));
         double cutSum = 0, bruteSum = 0;
         for (size_t i = 0; i < rs.size(); ++i) {
             ReceiverShading shading(rs[i]);
             const ShadingPoint& sp = shading.sp;
             CutStats st;
             RGB est = cuts.evaluate(sp, &st);
-            EXPECT_TRUE(finiteNonNegative(est))
-                << "estimatelevels " << levels << ", point " << i << ": " << est.r << " " << est.g << " " << est.b;
+            EXPECT_TRUE(finiteNonNegative(est)) << "point " << i << ": " << est.r << " " << est.g << " " << est.b;
             EXPECT_TRUE(std::isfinite(st.errorBound) && st.errorBound >= 0)
-                << "estimatelevels " << levels << ", point " << i << ": bound " << st.errorBound;
-            EXPECT_LE(st.cutSize, s.maxCutSize) << "estimatelevels " << levels << ", point " << i;
+                << "point " << i << ": bound " << st.errorBound;
+            EXPECT_LE(st.cutSize, s.maxCutSize) << "point " << i;
             double truth = luminance(brute[i]);
             double err = std::abs(double(est.luminance()) - truth);
             double allowed = double(st.errorBound) * 1.001 + 1e-5 * truth;
             bool ok = err <= allowed;
             res.violations += !ok;
-            EXPECT_TRUE(ok) << "estimatelevels " << levels << ", point " << i << " (" << rs[i].p.x << ", "
-                            << rs[i].p.y << ", " << rs[i].p.z << "): cut " << est.luminance() << ", brute "
-                            << truth << ", error " << err << " > bound " << st.errorBound << " (cut size "
-                            << st.cutSize << ")";
+            EXPECT_TRUE(ok) << "point " << i << " (" << rs[i].p.x << ", " << rs[i].p.y << ", " << rs[i].p.z
+                            << "): cut " << est.luminance() << ", brute " << truth << ", error " << err
+                            << " > bound " << st.errorBound << " (cut size " << st.cutSize << ")";
             if (st.errorBound > 0) res.worstRatio = std::max(res.worstRatio, err / st.errorBound);
             cutSum += st.cutSize;
             bruteSum += truth;
