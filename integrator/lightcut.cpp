@@ -159,8 +159,8 @@ struct Blocker {
 struct ChildRep {
     RGB mg;                   // M G at unit intensity of the child's representative
     float v = 0;              // its visibility: 1 or 0 from a shadow ray, or the adaptive test's ratio
-    bool estimatedV = false;  // v is the ratio, not a ray
     int32_t blocker = -1;     // a triangle that blocked its ray (index into the cut's blockers), or -1
+    bool estimatedV = false;  // v is the ratio, not a ray
     bool hidden = false;      // the child's whole box lies in a blocker's shadow volume: V = 0 for all its lights
     bool occluded = false;    // it could contribute, but its ray was blocked or it is hidden
 };
@@ -410,11 +410,12 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
                         n.estimate += n.child[k].mg * intensity * n.child[k].v;
                         continue;
                     }
-                    grand.rep[k] = evalChild(rep, intensity, kind, gin, boundShare(intensity), n.child[k].blocker);
+                    ChildRep gr = evalChild(rep, intensity, kind, gin, boundShare(intensity), n.child[k].blocker);
+                    n.estimate += gr.mg * intensity * gr.v;
+                    anyVisible |= gr.v > 0;
+                    anyOccluded |= gr.occluded;
+                    grand.rep[k] = gr;
                     grand.known[k] = true;
-                    n.estimate += grand.rep[k].mg * intensity * grand.rep[k].v;
-                    anyVisible |= grand.rep[k].v > 0;
-                    anyOccluded |= grand.rep[k].occluded;
                 }
             }
             n.grandchildren = int32_t(grandchildren.size());
