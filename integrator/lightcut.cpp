@@ -155,7 +155,8 @@ struct Blocker {
     }
 };
 
-// What the cut knows of one child of a node: its representative's unshadowed M G and visibility.
+// What the cut knows of one child of a node: its representative's unshadowed M G and visibility (the flags
+// together at the end: 24 bytes).
 struct ChildRep {
     RGB mg;                   // M G at unit intensity of the child's representative
     float v = 0;              // its visibility: 1 or 0 from a shadow ray, or the adaptive test's ratio
@@ -410,6 +411,8 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
                         n.estimate += n.child[k].mg * intensity * n.child[k].v;
                         continue;
                     }
+                    // Read from the local result, then stored: reading back the just-copied record stalled on
+                    // store forwarding (the hottest instruction of consider() in a profile).
                     ChildRep gr = evalChild(rep, intensity, kind, gin, boundShare(intensity), n.child[k].blocker);
                     n.estimate += gr.mg * intensity * gr.v;
                     anyVisible |= gr.v > 0;
