@@ -130,7 +130,10 @@ void addDirectVPLs(const ManyLightHost& host, size_t budget, uint64_t seed, VPLS
     for (size_t j = 0; j < budget; ++j) {
         float pmf;
         size_t k = pick.sampleDiscrete(rng.uniform(), &pmf);
-        if (pmf > 0) addPoint(sampled[k], Point2(rng.uniform(), rng.uniform()), pmf * float(budget));
+        // Named draws: the order of evaluation of a call's arguments is unspecified (gcc and clang differ), and the
+        // VPLs must not depend on the compiler. This order is the one gcc used before, so its images are unchanged.
+        float v = rng.uniform(), u = rng.uniform();
+        if (pmf > 0) addPoint(sampled[k], Point2(u, v), pmf * float(budget));
     }
 }
 
@@ -150,8 +153,10 @@ void addIndirectVPLs(const ManyLightHost& host, size_t budget, const VPLSettings
         ++paths;
         float pmf;
         size_t e = pick.sampleDiscrete(rng.uniform(), &pmf);
-        std::optional<EmissionRay> er =
-            host.sampleEmissionRay(e, {rng.uniform(), rng.uniform()}, {rng.uniform(), rng.uniform()});
+        // Named draws, in a fixed order (see addDirectVPLs).
+        Point2 uDir{rng.uniform(), rng.uniform()};
+        Point2 uPos{rng.uniform(), rng.uniform()};
+        std::optional<EmissionRay> er = host.sampleEmissionRay(e, uPos, uDir);
         if (!er || er->weight.isBlack()) continue;
         RGB beta = er->weight / pmf;
         Point3 o = er->o;
@@ -177,7 +182,9 @@ void addIndirectVPLs(const ManyLightHost& host, size_t budget, const VPLSettings
                 v.intensity = beta * albedo * kInvPi;  // divided by the path count below
                 if (v.intensity.isFinite()) vpls.push_back(v);
             }
-            auto scatter = host.sampleScatter(sp, rng.uniform(), {rng.uniform(), rng.uniform()});
+            Point2 uScatter{rng.uniform(), rng.uniform()};  // named draws, in a fixed order
+            float uLobe = rng.uniform();
+            auto scatter = host.sampleScatter(sp, uLobe, uScatter);
             if (!scatter) break;
             beta *= scatter->second;
             // Russian roulette keeps paths short where little power remains.

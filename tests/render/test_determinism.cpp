@@ -1,4 +1,6 @@
 #include "render_test_util.h"
+#include "host/integrators/many_lights/host_adapter.h"
+#include "integrator/vpl_generator.h"
 
 using namespace lc;
 
@@ -37,4 +39,32 @@ TEST(Determinism, SeedChangesTheNoise) {
     Image a = test::renderString(kScene, 2);
     Image b = test::renderString(seeded, 2);
     EXPECT_FALSE(a.pixels == b.pixels);
+}
+
+// VPL generation draws its random numbers into named values in a fixed order, so every compiler makes the same
+// VPLs: the order in which a call's arguments are evaluated is unspecified (gcc goes right to left, clang left to
+// right), and drawing them inside one call once gave the clang build other light paths. The first indirect VPL
+// of the Cornell box (seed 0) lies on a wall, away from any edge, where the hit point does not depend on
+// Embree's kernels; its position and intensity are those of the gcc build before the draws were named (the
+// clang build, which had other VPLs then, now makes the same).
+TEST(Determinism, VPLsDoNotDependOnTheCompilersArgumentOrder) {
+    std::unique_ptr<Scene> scene = loadScene("scenes/cornell-box/scene-v4.pbrt", SceneOverrides{});
+    HostAdapter host(*scene);
+    VPLSettings settings;
+    settings.vplCount = 200;
+    VPLSet vpls = generateVPLs(host, settings);
+    const VPL* first = nullptr;
+    for (const VPL& v : vpls.lights)
+        if (v.indirect) {
+            first = &v;
+            break;
+        }
+    ASSERT_NE(first, nullptr);
+    // The old clang build's first indirect VPL: p (-0.344409, 0.2, -6.986075) in render space.
+    EXPECT_NEAR(first->p.x, -0.082968f, 1e-4f);
+    EXPECT_NEAR(first->p.y, -0.286792f, 1e-4f);
+    EXPECT_NEAR(first->p.z, -7.8f, 1e-4f);
+    EXPECT_NEAR(first->intensity.r, 0.0449233f, 1e-4f * 0.045f);
+    EXPECT_NEAR(first->intensity.g, 0.0310545f, 1e-4f * 0.031f);
+    EXPECT_NEAR(first->intensity.b, 0.00991411f, 1e-4f * 0.0099f);
 }

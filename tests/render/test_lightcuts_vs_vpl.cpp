@@ -113,9 +113,9 @@ static VariantComparison compareWithDefaultOnCornellBox(const std::string& varia
 
 // Penumbra refinement spends a cut better than a lower maxerror: on the Cornell box (whose boxes' shadows and
 // unlit ceiling take most of the pixels over 2%), the default penumbrascale at maxerror 0.02 visits fewer nodes
-// than penumbrascale 1 at 0.017 and puts at least as many pixels within 2% of vpl. Measured in the Release
-// build (at 313693a): 341 nodes per point and 99.71% against 352 and 99.44%; the ASan build (clang) renders
-// slightly different VPLs. Both stay within their error bounds.
+// than penumbrascale 1 at 0.017 and puts at least as many pixels within 2% of vpl. Measured: 341 nodes per
+// point and 99.71% against 352 and 99.44% (313693a, session 11's machine); 99.46% against 99.24% on another
+// machine (2026-12-22), the same in the gcc and clang builds. Both stay within their error bounds.
 TEST(LightcutsVsVPL, PenumbraRefinementBuysMoreAccuracyPerNodeThanALowerMaxError) {
     VariantComparison c = compareWithDefaultOnCornellBox(" \"float maxerror\" [0.017] \"float penumbrascale\" [1]",
                                                          "maxerror 0.017, penumbrascale 1");

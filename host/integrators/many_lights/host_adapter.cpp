@@ -190,7 +190,10 @@ int HostAdapter::findShadingPoints(Point3 o, Vec3 d, Normal3 originNormal, float
         }
         // Follow the delta part: sample the BSDF; only a specular sample continues (its weight includes the
         // probability of picking that lobe), a non-delta sample was accounted for by the shading point above.
-        std::optional<BSDFSample> bs = bsdf.sample(si.wo, rng.uniform(), {rng.uniform(), rng.uniform()});
+        // Named draws: a call's arguments are evaluated in an unspecified order (gcc and clang differ).
+        Point2 uDir{rng.uniform(), rng.uniform()};
+        float uLobe = rng.uniform();
+        std::optional<BSDFSample> bs = bsdf.sample(si.wo, uLobe, uDir);
         if (!bs || !bs->isSpecular()) break;
         beta *= bs->f * absDot(bs->wi, bsdf.shadingNormal()) / bs->pdf;
         if (beta.isBlack() || !beta.isFinite()) break;
