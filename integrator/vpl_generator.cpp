@@ -130,10 +130,12 @@ void addDirectVPLs(const ManyLightHost& host, size_t budget, uint64_t seed, VPLS
     for (size_t j = 0; j < budget; ++j) {
         float pmf;
         size_t k = pick.sampleDiscrete(rng.uniform(), &pmf);
-        // Named draws: the order of evaluation of a call's arguments is unspecified (gcc and clang differ), and the
-        // VPLs must not depend on the compiler. This order is the one gcc used before, so its images are unchanged.
-        float v = rng.uniform(), u = rng.uniform();
-        if (pmf > 0) addPoint(sampled[k], Point2(u, v), pmf * float(budget));
+        if (pmf > 0) {
+            // Named draws: the order of evaluation of a call's arguments is unspecified (gcc and clang differ),
+            // and the VPLs must not depend on the compiler. This is the order gcc used: its images are unchanged.
+            float v = rng.uniform(), u = rng.uniform();
+            addPoint(sampled[k], Point2(u, v), pmf * float(budget));
+        }
     }
 }
 
