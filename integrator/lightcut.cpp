@@ -155,13 +155,12 @@ struct Blocker {
     }
 };
 
-// What the cut knows of one child of a node: its representative's unshadowed M G and visibility (the flags
-// together at the end: 24 bytes).
+// What the cut knows of one child of a node: its representative's unshadowed M G and visibility.
 struct ChildRep {
     RGB mg;                   // M G at unit intensity of the child's representative
     float v = 0;              // its visibility: 1 or 0 from a shadow ray, or the adaptive test's ratio
-    int32_t blocker = -1;     // a triangle that blocked its ray (index into the cut's blockers), or -1
     bool estimatedV = false;  // v is the ratio, not a ray
+    int32_t blocker = -1;     // a triangle that blocked its ray (index into the cut's blockers), or -1
     bool hidden = false;      // the child's whole box lies in a blocker's shadow volume: V = 0 for all its lights
     bool occluded = false;    // it could contribute, but its ray was blocked or it is hidden
 };
@@ -411,14 +410,11 @@ RGB LightcutEvaluator::evaluate(const ShadingPoint& sp, CutStats* stats) const {
                         n.estimate += n.child[k].mg * intensity * n.child[k].v;
                         continue;
                     }
-                    // Read from the local result, then stored: reading back the just-copied record stalled on
-                    // store forwarding (the hottest instruction of consider() in a profile).
-                    ChildRep gr = evalChild(rep, intensity, kind, gin, boundShare(intensity), n.child[k].blocker);
-                    n.estimate += gr.mg * intensity * gr.v;
-                    anyVisible |= gr.v > 0;
-                    anyOccluded |= gr.occluded;
-                    grand.rep[k] = gr;
+                    grand.rep[k] = evalChild(rep, intensity, kind, gin, boundShare(intensity), n.child[k].blocker);
                     grand.known[k] = true;
+                    n.estimate += grand.rep[k].mg * intensity * grand.rep[k].v;
+                    anyVisible |= grand.rep[k].v > 0;
+                    anyOccluded |= grand.rep[k].occluded;
                 }
             }
             n.grandchildren = int32_t(grandchildren.size());
