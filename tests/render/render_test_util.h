@@ -31,13 +31,18 @@ inline SceneError loadError(const std::string& text) {
     return SceneError(FileLoc{}, "");
 }
 
-// The bundled Cornell box (scenes/cornell-box/scene-v4.pbrt; tests run in the source tree) with its "sobol"
-// sampler replaced by `sampler`.
-inline std::string cornellBoxWithSampler(const std::string& sampler) {
+// The text of the bundled Cornell box (scenes/cornell-box/scene-v4.pbrt; tests run in the source tree).
+inline std::string cornellBoxText() {
     std::ifstream in("scenes/cornell-box/scene-v4.pbrt");
     std::stringstream text;
     text << in.rdbuf();
-    std::string scene = text.str();
+    EXPECT_FALSE(text.str().empty()) << "scenes/cornell-box/scene-v4.pbrt (tests run in the source tree)";
+    return text.str();
+}
+
+// The bundled Cornell box with its "sobol" sampler replaced by `sampler`.
+inline std::string cornellBoxWithSampler(const std::string& sampler) {
+    std::string scene = cornellBoxText();
     size_t at = scene.find("Sampler \"sobol\"");
     EXPECT_NE(at, std::string::npos);
     if (at != std::string::npos) scene.replace(at, 15, "Sampler \"" + sampler + "\"");

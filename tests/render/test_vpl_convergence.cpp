@@ -10,11 +10,10 @@
 // the mean by 0.3-14% in these scenes (a visible emitter, spot edges, the room against a black background).
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "host/image/image_io.h"
 #include "host/lights/sphere_mapping.h"
+#include "tests/render/render_test_util.h"
 #include "tests/stress/scene_stress_util.h"
 #include "tests/temp_dir.h"
 
@@ -34,14 +33,6 @@ std::string throughPixelCentres(std::string scene) {
     }
     ADD_FAILURE() << "no PixelFilter to replace in:\n" << scene;
     return scene;
-}
-
-std::string cornellBox() {
-    std::ifstream in("scenes/cornell-box/scene-v4.pbrt");
-    std::stringstream text;
-    text << in.rdbuf();
-    EXPECT_FALSE(text.str().empty()) << "scenes/cornell-box/scene-v4.pbrt (tests run in the source tree)";
-    return text.str();
 }
 
 // A large floor with a sphere and a box on it, seen from above so that the floor fills the view: open to
@@ -264,7 +255,7 @@ TEST(VPLConvergence, IndirectLightMatchesPathInTheAreaLitRoom) {
 // The bundled Cornell box (its 1024x1024 film and triangle filter overridden). Measured with 100000 VPLs: -0.41%
 // of the reflected light (-0.51..-0.41%), -0.91% of the indirect (-1.12..-0.90%). Tolerances 1.5% and 3.5%.
 TEST(VPLConvergence, IndirectLightMatchesPathInTheCornellBox) {
-    IndirectDifference d = indirectDifference("Cornell box", cornellBox(), 5, 100000, 32);
+    IndirectDifference d = indirectDifference("Cornell box", cornellBoxText(), 5, 100000, 32);
     EXPECT_NEAR(d.ofReflected, 0, 0.015);
     EXPECT_NEAR(d.ofIndirect, 0, 0.035);
 }
