@@ -41,13 +41,31 @@ if(LC_SANITIZE)
                                               -fno-sanitize-recover=undefined)
   target_link_options(lc_options INTERFACE -fsanitize=address,undefined)
 endif()
-target_include_directories(lc_options INTERFACE ${PROJECT_SOURCE_DIR})
 # TBB's concurrent_hash_map, which OpenVDB's tree headers instantiate, downcasts a sentinel pointer (value 3) in
 # its iterators: UBSan's alignment check stops on it in every use of an OpenVDB tree. Off for the sources that
 # include those headers (source options come after the target's, so this one wins).
 set(LC_OPENVDB_SANITIZE_FLAGS $<$<BOOL:${LC_SANITIZE}>:-fno-sanitize=alignment>)
 target_compile_definitions(lc_options INTERFACE LC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The layers, each a target that links only the layers below it: base <- bounds <- integrator <- host
+# (../shared/design/architecture.md). There is no repository-wide include folder: a target's include root is a
+# folder of the build tree holding a link to its own source folder alone, so `#include "host/..."` does not
+# compile in bounds/ or integrator/ (and tests/layers/check_layers.cmake says so by name in CTest).
+function(lc_layer_include target folder)
+  set(root ${PROJECT_BINARY_DIR}/layers/${folder})
+  if(NOT IS_SYMLINK ${root}/${folder})
+    file(MAKE_DIRECTORY ${root})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  endif()
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "EXECUTABLE")
+    target_include_directories(${target} PRIVATE ${root})
+  else()
+    target_include_directories(${target} PUBLIC ${root})
+  endif()
+endfunction()
+
+add_subdirectory(base)
 add_subdirectory(bounds)
 add_subdirectory(integrator)
 add_subdirectory(host)

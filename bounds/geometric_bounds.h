@@ -6,7 +6,7 @@
 // The 1/d^2 singularity is clamped the same way in estimates and bounds: G uses 1 / max(d^2, minDist2).
 #pragma once
 
-#include "host/core/vecmath.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

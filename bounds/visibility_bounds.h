@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "host/core/vecmath.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

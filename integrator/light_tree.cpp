@@ -8,7 +8,7 @@
 #include <numeric>
 #include <tuple>
 
-#include "host/core/rng.h"
+#include "base/rng.h"
 
 namespace lc {
 

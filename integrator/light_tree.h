@@ -52,7 +52,7 @@ class LightTree {
     // Builds the tree over the lights of `kind` in `vpls` (none: an empty tree). `seed` drives the choice of
     // representatives (RepresentativeChoice::Random). Parallel over subtrees.
     static LightTree build(const VPLSet& vpls, VPLKind kind, TreeBuilder builder, uint64_t seed,
-                           RepresentativeChoice choice = RepresentativeChoice::Random);
+                           RepresentativeChoice choice);
 
     VPLKind kind() const { return kind_; }
     bool empty() const { return lightCount_ == 0; }

@@ -10,59 +10,24 @@
 
 namespace lc {
 
-LightcutSettings LightcutSettings::fromParams(const ParameterDictionary& params) {
-    LightcutSettings s;
-    s.maxError = params.getOneFloat("maxerror", 0.02f);
-    s.maxCutSize = params.getOneInt("maxcutsize", 1000);
-    s.minError = params.getOneFloat("minerror", 1e-4f);
-    std::string b = params.getOneString("treebuilder", "bottomup");
-    std::string rep = params.getOneString("representative", "central");
-    s.treeSeed = params.getOneInt("treeseed", -1);
-    s.adaptiveShadow = params.getOneFloat("adaptiveshadow", 0.f);
-    s.occlusionCulling = params.getOneBool("occlusionculling", true);
-    s.penumbraScale = params.getOneFloat("penumbrascale", s.penumbraScale);
-    s.estimateLevels = params.getOneInt("estimatelevels", s.estimateLevels);
-    if (s.estimateLevels != 1 && s.estimateLevels != 2)
-        errorAt(params.locationOf("estimatelevels"), "\"estimatelevels\" must be 1 or 2");
-    if (!(s.penumbraScale > 0 && s.penumbraScale <= 1))
-        errorAt(params.locationOf("penumbrascale"), "\"penumbrascale\" must be in (0, 1] (1 turns it off)");
-    if (!(s.adaptiveShadow >= 0 && s.adaptiveShadow < 1))
-        errorAt(params.locationOf("adaptiveshadow"), "\"adaptiveshadow\" must be in [0, 1) (0 turns it off)");
-    if (!(s.maxError > 0) || !std::isfinite(s.maxError))
-        errorAt(params.locationOf("maxerror"), "\"maxerror\" must be a positive number");
-    if (s.maxCutSize < 1) errorAt(params.locationOf("maxcutsize"), "\"maxcutsize\" must be >= 1");
-    if (!(s.minError >= 0) || !std::isfinite(s.minError))
-        errorAt(params.locationOf("minerror"), "\"minerror\" must be a finite number >= 0");
-    if (params.has("treeseed") && s.treeSeed < 0)
-        errorAt(params.locationOf("treeseed"), "\"treeseed\" must be >= 0 (leave it out to use vplseed)");
-    if (b == "topdown")
-        s.builder = TreeBuilder::TopDown;
-    else if (b == "bottomup")
-        s.builder = TreeBuilder::BottomUp;
-    else
-        errorAt(params.locationOf("treebuilder"), "unknown \"treebuilder\" \"" + b + "\" (bottomup, topdown)");
-    if (rep == "random")
-        s.representatives = RepresentativeChoice::Random;
-    else if (rep != "central")
-        errorAt(params.locationOf("representative"),
-                "unknown \"representative\" \"" + rep + "\" (central, random)");
-    if (params.has("treeseed") && s.representatives != RepresentativeChoice::Random)
-        errorAt(params.locationOf("treeseed"),
-                "\"treeseed\" only draws random representatives: add \"string representative\" \"random\"");
-    return s;
-}
-
-std::string LightcutSettings::toString() const {
-    return "maxerror " + std::to_string(maxError) + " maxcutsize " + std::to_string(maxCutSize) + " minerror " +
-           std::to_string(minError) + " treebuilder " +
-           (builder == TreeBuilder::TopDown ? "topdown" : "bottomup") +
-           (representatives == RepresentativeChoice::Random ? " representative random" : "") +
-           (treeSeed >= 0 ? " treeseed " + std::to_string(treeSeed) : "") +
-           (adaptiveShadow > 0 ? " adaptiveshadow " + std::to_string(adaptiveShadow) : "") +
-           (occlusionCulling ? "" : " occlusionculling false") +
-           (penumbraScale != LightcutSettings{}.penumbraScale ? " penumbrascale " + std::to_string(penumbraScale)
-                                                              : "") +
-           (estimateLevels != 1 ? " estimatelevels " + std::to_string(estimateLevels) : "");
+std::optional<SettingError> LightcutSettings::validate() const {
+    if (estimateLevels != 1 && estimateLevels != 2)
+        return SettingError{"estimatelevels", "\"estimatelevels\" must be 1 or 2"};
+    if (!(penumbraScale > 0 && penumbraScale <= 1))
+        return SettingError{"penumbrascale", "\"penumbrascale\" must be in (0, 1] (1 turns it off)"};
+    if (!(adaptiveShadow >= 0 && adaptiveShadow < 1))
+        return SettingError{"adaptiveshadow", "\"adaptiveshadow\" must be in [0, 1) (0 turns it off)"};
+    if (!(maxError > 0) || !std::isfinite(maxError))
+        return SettingError{"maxerror", "\"maxerror\" must be a positive number"};
+    if (maxCutSize < 1) return SettingError{"maxcutsize", "\"maxcutsize\" must be >= 1"};
+    if (!(minError >= 0) || !std::isfinite(minError))
+        return SettingError{"minerror", "\"minerror\" must be a finite number >= 0"};
+    if (treeSeed && *treeSeed < 0)
+        return SettingError{"treeseed", "\"treeseed\" must be >= 0 (leave it out to use vplseed)"};
+    if (treeSeed && representatives != RepresentativeChoice::Random)
+        return SettingError{"treeseed", "\"treeseed\" only draws random representatives: add \"string "
+                                        "representative\" \"random\""};
+    return std::nullopt;
 }
 
 size_t LightForest::memoryBytes() const {

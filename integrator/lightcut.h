@@ -1,30 +1,6 @@
 // Cut selection (Lightcuts section 4.3): start from the roots of the light trees, repeatedly refine the node
 // with the largest error bound until every bound is below a fraction of the running estimate (Weber's law)
-// or the cut reaches its maximum size.
-//
-// | parameter     | type    | default  | meaning                                                             |
-// |---------------|---------|----------|---------------------------------------------------------------------|
-// | maxerror      | float   | 0.02     | relative error threshold against the running estimate's luminance   |
-// | maxcutsize    | integer | 1000     | largest cut per shading point                                       |
-// | minerror      | float   | 1e-4     | absolute floor of the threshold, relative to the image's mean       |
-// |               |         |          | unshadowed estimate (dark and shadowed points stop refining)        |
-// | treebuilder   | string  | bottomup | "bottomup" or "topdown" (see light_tree.h); bottom-up gives ~40%    |
-// |               |         |          | smaller cuts on the benchmark scenes (docs/bench/lightcuts.md)      |
-// | representative| string  | central  | "central": each node keeps the child representative nearer its      |
-// |               |         |          | luminance-weighted mean (deterministic); "random": drawn in          |
-// |               |         |          | proportion to luminance (the paper's; unbiased over tree builds)     |
-// | treeseed      | integer | vplseed  | seed of the random representatives' draw (the VPLs stay those of     |
-// |               |         |          | vplseed)                                                            |
-// | adaptiveshadow| float   | 0 (off)  | Ward-style adaptive shadow test: a representative whose cluster can  |
-// |               |         |          | add at most this fraction of the threshold gets the cut's visibility |
-// |               |         |          | ratio so far instead of a shadow ray                                |
-// | occlusion-    | bool    | true     | a cluster wholly inside the shadow volume of a triangle that blocked |
-// | culling       |         |          | one of the cut's rays (directional lights: its cone of directions)   |
-// |               |         |          | is occluded: V = 0, bound 0, no more rays                           |
-// | penumbrascale | float   | 0.25     | a node whose representatives disagree on visibility, and its         |
-// |               |         |          | children, are refined to this fraction of the threshold (1: off)     |
-// | estimate-     | integer | 1        | 1: a node's estimate from its two children's representatives; 2:     |
-// | levels        |         |          | from its four grandchildren's (more accurate; same bounds)           |
+// or the cut reaches its maximum size. Parameters: LightcutSettings below (docs/lightcuts.md has the full table).
 //
 // A cluster's estimate is the sum over its two children of I_child * M G V(child's representative), one
 // shadow ray per child: the paper's M G V I_C taken at two points of the cluster (Walter et al. 2005 use one).
@@ -37,12 +13,13 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "integrator/light_tree.h"
 #include "integrator/many_light_host.h"
+#include "integrator/settings.h"
 #include "integrator/vpl.h"
-#include "host/parser/params.h"
 
 namespace lc {
 
@@ -52,13 +29,45 @@ struct LightcutSettings {
     float minError = 1e-4f;
     TreeBuilder builder = TreeBuilder::BottomUp;
     RepresentativeChoice representatives = RepresentativeChoice::Central;
-    int64_t treeSeed = -1;  // < 0: the VPL seed
+    std::optional<int> treeSeed;  // absent: the VPL seed
     float adaptiveShadow = 0;
     bool occlusionCulling = true;
     float penumbraScale = 0.25f;  // (0, 1]: 1 refines penumbra nodes like any other
     int estimateLevels = 1;       // 1: a node's estimate from its children's representatives; 2: grandchildren's
-    static LightcutSettings fromParams(const ParameterDictionary& params);
-    std::string toString() const;
+
+    template <class Self, class Visitor>
+    static void describe(Self& s, Visitor& v) {
+        v.real("maxerror", s.maxError, "relative error threshold against the running estimate's luminance");
+        v.integer("maxcutsize", s.maxCutSize, "largest cut per shading point");
+        v.real("minerror", s.minError,
+               "absolute floor of the threshold, relative to the image's mean unshadowed estimate (dark and "
+               "shadowed points stop refining)");
+        v.choice("treebuilder", s.builder, Choices<TreeBuilder>{{"bottomup", TreeBuilder::BottomUp},
+                                                                {"topdown", TreeBuilder::TopDown}},
+                 "light tree builder (light_tree.h); bottom-up gives ~40% smaller cuts on the benchmark scenes");
+        v.choice("representative", s.representatives,
+                 Choices<RepresentativeChoice>{{"central", RepresentativeChoice::Central},
+                                               {"random", RepresentativeChoice::Random}},
+                 "central: each node keeps the child representative nearer its luminance-weighted mean "
+                 "(deterministic); random: drawn in proportion to luminance (the paper's; unbiased over tree builds)");
+        v.optionalInteger("treeseed", s.treeSeed, "vplseed",
+                          "seed of the random representatives' draw (the VPLs stay those of vplseed)");
+        v.real("adaptiveshadow", s.adaptiveShadow,
+               "Ward-style adaptive shadow test (0: off): a representative whose cluster can add at most this "
+               "fraction of the threshold gets the cut's visibility ratio so far instead of a shadow ray");
+        v.boolean("occlusionculling", s.occlusionCulling,
+                  "a cluster wholly inside the shadow volume of a triangle that blocked one of the cut's rays "
+                  "(directional lights: its cone of directions) is occluded: V = 0, bound 0, no more rays");
+        v.real("penumbrascale", s.penumbraScale,
+               "a node whose representatives disagree on visibility, and its children, are refined to this "
+               "fraction of the threshold (1: off)");
+        v.integer("estimatelevels", s.estimateLevels,
+                  "1: a node's estimate from its two children's representatives; 2: from its four "
+                  "grandchildren's (more accurate; same bounds)");
+    }
+    std::optional<SettingError> validate() const;
+    // The seed of the representatives' draw: treeseed, or the VPL seed when it is absent.
+    uint64_t treeSeedOr(int vplSeed) const { return uint64_t(treeSeed ? *treeSeed : vplSeed); }
 };
 
 // What one cut cost and how good it is, per shading point.
@@ -78,8 +87,7 @@ struct LightForest {
     std::array<LightTree, kVPLKindCount> trees;
     double buildSeconds = 0;
     size_t memoryBytes() const;
-    static LightForest build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed,
-                             RepresentativeChoice choice = RepresentativeChoice::Random);
+    static LightForest build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed, RepresentativeChoice choice);
 };
 
 // The error bound M^u G^u |I_C| (luminance) of a cluster at a shading point; 0 when no light of the cluster

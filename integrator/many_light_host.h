@@ -1,16 +1,17 @@
 // The narrow interface through which the many-light integrators (VPL brute force, lightcuts, and later
 // multidimensional lightcuts and matrix row-column sampling) see a renderer. A port to another pbrt-style
-// renderer implements this one class; the bundled host's implementation is integrator/host_adapter.cpp.
-// Only header-only math from host/core (vectors, RGB, RNG) crosses it; no scene, shape or BSDF types.
+// renderer implements this one class; the bundled host's is host/integrators/many_lights/host_adapter.cpp.
+// Only the base layer's types (base/: vectors, RGB) and the bounds' lobe descriptions cross it; no scene, shape
+// or BSDF types.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 
+#include "base/rgb.h"
+#include "base/vecmath.h"
 #include "bounds/material_bounds.h"
 #include "bounds/visibility_bounds.h"
-#include "host/core/rgb.h"
-#include "host/core/vecmath.h"
 
 namespace lc {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "host/core/rgb.h"
-#include "host/core/vecmath.h"
+#include "base/rgb.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

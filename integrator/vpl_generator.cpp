@@ -4,34 +4,24 @@
 
 #include <algorithm>
 
-#include "host/core/rng.h"
-#include "host/core/sampling.h"
+#include "base/rng.h"
+#include "base/sampling.h"
 
 namespace lc {
 
-VPLSettings VPLSettings::fromParams(const ParameterDictionary& params) {
-    VPLSettings s;
-    s.vplCount = params.getOneInt("vpls", 10000);
-    s.maxDepth = params.getOneInt("maxdepth", 5);
-    s.minDistance = params.getOneFloat("mindist", 0.01f);
-    s.seed = uint64_t(params.getOneInt("vplseed", 0));
-    if (s.vplCount < 1) errorAt(params.locationOf("vpls"), "\"vpls\" must be >= 1");
+std::optional<SettingError> VPLSettings::validate() const {
+    if (vplCount < 1) return SettingError{"vpls", "\"vpls\" must be >= 1"};
     // Refuse up front what would not fit: a VPL and its share of a light tree take about 112 bytes (48 + 64).
-    double needed = double(s.vplCount) * double(sizeof(VPL) + 64);
+    double needed = double(vplCount) * double(sizeof(VPL) + 64);
     double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
     if (physical > 0 && needed > 0.5 * physical)
-        errorAt(params.locationOf("vpls"), "\"vpls\" " + std::to_string(s.vplCount) + " needs about " +
-                                               std::to_string(int(needed / (1 << 20))) + " MiB, more than half of this "
-                                               "machine's " + std::to_string(int(physical / (1 << 20))) + " MiB");
-    if (s.maxDepth < 1) errorAt(params.locationOf("maxdepth"), "\"maxdepth\" must be >= 1");
-    if (!(s.minDistance >= 0) || !std::isfinite(s.minDistance))
-        errorAt(params.locationOf("mindist"), "\"mindist\" must be a finite number >= 0");
-    return s;
-}
-
-std::string VPLSettings::toString() const {
-    return "vpls " + std::to_string(vplCount) + " maxdepth " + std::to_string(maxDepth) + " mindist " +
-           std::to_string(minDistance) + " vplseed " + std::to_string(seed);
+        return SettingError{"vpls", "\"vpls\" " + std::to_string(vplCount) + " needs about " +
+                                        std::to_string(int(needed / (1 << 20))) + " MiB, more than half of this "
+                                        "machine's " + std::to_string(int(physical / (1 << 20))) + " MiB"};
+    if (maxDepth < 1) return SettingError{"maxdepth", "\"maxdepth\" must be >= 1"};
+    if (!(minDistance >= 0) || !std::isfinite(minDistance))
+        return SettingError{"mindist", "\"mindist\" must be a finite number >= 0"};
+    return std::nullopt;
 }
 
 RGB vplUnshadowed(const VPL& v, const ShadingPoint& sp, float minDist2) {

@@ -1,30 +1,31 @@
 // Turns a scene's emitters into VPLs (Lightcuts section 3) and leaves indirect VPLs along light paths
 // (instant radiosity). Deterministic for a seed; the same settings give the same VPLs in every integrator.
-//
-// | parameter    | type    | default | meaning                                                                 |
-// |--------------|---------|---------|-------------------------------------------------------------------------|
-// | vpls         | integer | 10000   | total VPL count target (direct + indirect; delta lights take one each)  |
-// | maxdepth     | integer | 5       | longest path a VPL image accounts for (1: direct light only)            |
-// | mindist      | float   | 0.01    | clamping: 1/d^2 uses max(d, mindist * scene radius)^2 in every estimate |
-// |              |         |         | and bound                                                               |
-// | vplseed      | integer | 0       | seed of VPL sampling                                                    |
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "integrator/many_light_host.h"
+#include "integrator/settings.h"
 #include "integrator/vpl.h"
-#include "host/parser/params.h"
 
 namespace lc {
 
+// The parameters every VPL integrator reads (settings.h; docs/lightcuts.md has the full table).
 struct VPLSettings {
     int vplCount = 10000;
     int maxDepth = 5;
     float minDistance = 0.01f;  // relative to the scene radius
-    uint64_t seed = 0;
-    static VPLSettings fromParams(const ParameterDictionary& params);
-    std::string toString() const;
+    int seed = 0;
+    template <class Self, class Visitor>
+    static void describe(Self& s, Visitor& v) {
+        v.integer("vpls", s.vplCount, "total VPL count target (direct + indirect; delta lights take one each)");
+        v.integer("maxdepth", s.maxDepth, "longest path a VPL image accounts for (1: direct light only)");
+        v.real("mindist", s.minDistance,
+               "clamping: 1/d^2 uses max(d, mindist * scene radius)^2 in every estimate and bound");
+        v.integer("vplseed", s.seed, "seed of VPL sampling");
+    }
+    std::optional<SettingError> validate() const;
 };
 
 // Half of the budget (after one VPL per delta light) goes to points on area and environment emitters in

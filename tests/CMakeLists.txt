@@ -6,6 +6,7 @@ include(GoogleTest)
 function(lc_add_test name library)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest GTest::gtest_main)
+  lc_layer_include(${name} tests)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -21,3 +22,7 @@ add_subdirectory(integrator)
 add_subdirectory(bounds)
 add_subdirectory(stress)
 add_subdirectory(media)
+
+# The layers include only downward (tests/layers/check_layers.cmake).
+add_test(NAME Layers.IncludesPointDown
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tests/layers/check_layers.cmake)

@@ -1,6 +1,6 @@
 #include "host/cameras/camera.h"
 
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 #include "host/lights/sphere_mapping.h"
 
 namespace lc {

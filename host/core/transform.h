@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "host/core/vecmath.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

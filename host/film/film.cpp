@@ -42,8 +42,9 @@ FilmSettings createFilmSettings(const std::string& name, const ParameterDictiona
     float iso = params.getOneFloat("iso", 100.f);
     if (!(iso > 0)) errorAt(params.locationOf("iso"), "\"iso\" must be > 0");
     s.imagingRatio = iso / 100.f;
-    // Accepted for compatibility; an RGB film has no spectral sensor model.
-    for (const char* ignored : {"diagonal", "savefp16"}) params.markUsed(ignored);
+    s.saveFp16 = params.getOneBool("savefp16", true);
+    // Accepted for compatibility; an RGB film has no physical sensor size.
+    params.markUsed("diagonal");
     std::string sensor = params.getOneString("sensor", "cie1931");
     if (sensor != "cie1931") warnOnce(params.locationOf("sensor"), "sensor \"" + sensor + "\" is not modelled");
     if (params.getOneFloat("whitebalance", 0.f) != 0)

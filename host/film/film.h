@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "host/core/rgb.h"
+#include "base/rgb.h"
 #include "host/film/filter.h"
 #include "host/image/image_io.h"
 #include "host/parser/params.h"
@@ -27,6 +27,7 @@ struct FilmSettings {
     std::string filename = "pbrt.exr";
     float maxComponentValue = kInfinity;  // pbrt-v4's firefly clamp of each sample's RGB
     float imagingRatio = 1;        // ISO/100 times exposure, as pbrt-v4's default sensor applies
+    bool saveFp16 = true;          // pbrt-v4's "savefp16": EXR colour as half (false: float)
 };
 
 // Film "rgb" (and "gbuffer"/"spectral", rendered as rgb with a warning). Command-line overrides of

@@ -11,9 +11,9 @@
 #include <memory>
 #include <string>
 
+#include "base/sampling.h"
+#include "base/vecmath.h"
 #include "host/core/error.h"
-#include "host/core/sampling.h"
-#include "host/core/vecmath.h"
 
 namespace lc {
 

@@ -268,7 +268,8 @@ void writeImage(const std::string& path, const Image& image, const OutputSetting
     std::vector<unsigned char> bytes;
     OIIO::TypeDesc dataType;
     if (exr) {
-        // Colour as half (enough for display-range radiance), AOVs as float so counts and depths stay exact.
+        // Colour as half (enough for display-range radiance) unless asked for float, AOVs as float so counts and
+        // depths stay exact.
         spec = OIIO::ImageSpec(image.width, image.height, nc, OIIO::TypeDesc::HALF);
         spec.channelnames = image.channelNames;
         bool anyFloat = false;
@@ -276,7 +277,7 @@ void writeImage(const std::string& path, const Image& image, const OutputSetting
         size_t pixelBytes = 0;
         for (int c = 0; c < nc; ++c) {
             const std::string& name = image.channelNames[size_t(c)];
-            isHalf[size_t(c)] = name == "R" || name == "G" || name == "B";
+            isHalf[size_t(c)] = settings.exrColorAsHalf && (name == "R" || name == "G" || name == "B");
             anyFloat |= !isHalf[size_t(c)];
             pixelBytes += isHalf[size_t(c)] ? sizeof(half) : sizeof(float);
         }

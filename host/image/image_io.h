@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "host/core/rgb.h"
+#include "base/rgb.h"
 
 namespace lc {
 
@@ -34,10 +34,11 @@ struct OutputSettings {
     std::string view;         // empty: the display's default view
     std::string colorSpace;   // OCIO colour space of the pixels (e.g. "Linear Rec.2020"); empty: scene_linear role
     std::map<std::string, std::string> metadata;  // written as string attributes (EXR header, PNG text)
+    bool exrColorAsHalf = true;  // EXR: R, G, B as half (pbrt-v4's "savefp16"); false: float
 };
 
-// Writes the image by extension: .exr keeps scene-linear float data with every channel (half for RGB,
-// float for AOVs); .png/.jpg/.jpeg/.tif apply the OCIO display/view transform from scene-linear to
+// Writes the image by extension: .exr keeps scene-linear float data with every channel (half for RGB unless
+// settings.exrColorAsHalf is false, float for AOVs); .png/.jpg/.jpeg/.tif apply the OCIO display/view transform from scene-linear to
 // display-referred 8-bit RGB. The file is written to a temporary beside the target and renamed on success,
 // so a failure never leaves a clobbered or half-written target. Throws std::runtime_error on failure.
 void writeImage(const std::string& path, const Image& image, const OutputSettings& settings);

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <utility>
 
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 #include "host/lights/light_util.h"
 
 namespace lc {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 #include "host/image/image_io.h"
 #include "host/lights/light.h"
 

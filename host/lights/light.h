@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "host/core/rgb.h"
+#include "base/rgb.h"
 #include "host/core/transform.h"
 #include "host/parser/params.h"
 #include "host/scene/interaction.h"

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <string>
 
-#include "host/core/rgb.h"
-#include "host/core/sampling.h"
-#include "host/core/vecmath.h"
+#include "base/rgb.h"
+#include "base/sampling.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

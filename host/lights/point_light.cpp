@@ -1,6 +1,6 @@
 #include "host/lights/point_light.h"
 
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 #include "host/lights/light_util.h"
 
 namespace lc {

@@ -2,7 +2,7 @@
 // format for "infinite" images, pbrt-v4 section 3.8.3) and the latitude-longitude mapping of pbrt-v3.
 #pragma once
 
-#include "host/core/vecmath.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

@@ -4,9 +4,9 @@
 
 #include <optional>
 
+#include "base/rgb.h"
+#include "base/vecmath.h"
 #include "bounds/material_bounds.h"
-#include "host/core/rgb.h"
-#include "host/core/vecmath.h"
 
 namespace lc {
 

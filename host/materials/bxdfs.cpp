@@ -1,7 +1,7 @@
 // Lambertian, diffuse-transmission, conductor and thin-dielectric BxDFs (pbrt-v4 book sections 9.2-9.6).
 #include "host/materials/bxdfs.h"
 
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 #include "host/materials/fresnel.h"
 
 namespace lc {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 #include "host/materials/coated_util.h"
 #include "host/materials/fresnel.h"
 

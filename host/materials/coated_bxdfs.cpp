@@ -1,5 +1,5 @@
 // CoatedDiffuseBxDF and CoatedConductorBxDF: the analytic layered models of coated.h.
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 #include "host/materials/coated.h"
 #include "host/materials/coated_util.h"
 #include "host/materials/fresnel.h"

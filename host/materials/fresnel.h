@@ -4,8 +4,8 @@
 
 #include <complex>
 
-#include "host/core/rgb.h"
-#include "host/core/vecmath.h"
+#include "base/rgb.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

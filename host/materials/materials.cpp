@@ -21,8 +21,8 @@
 #include <filesystem>
 #include <functional>
 
+#include "base/rng.h"
 #include "host/core/error.h"
-#include "host/core/rng.h"
 #include "host/materials/bxdfs.h"
 #include "host/materials/coated.h"
 #include "host/materials/material.h"

@@ -3,7 +3,7 @@
 // Visible Normals", JCGT 7(4)). Directions are in the shading frame (z = macro normal).
 #pragma once
 
-#include "host/core/vecmath.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "base/vecmath.h"
 #include "host/core/error.h"
-#include "host/core/vecmath.h"
 
 namespace lc {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 
 namespace lc {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "host/core/rgb.h"
-#include "host/core/rng.h"
+#include "base/rgb.h"
+#include "base/rng.h"
 #include "host/core/transform.h"
 #include "host/parser/params.h"
 #include "host/scene/interaction.h"

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "base/rgb.h"
+#include "base/vecmath.h"
 #include "host/core/error.h"
-#include "host/core/rgb.h"
-#include "host/core/vecmath.h"
 
 namespace lc {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "host/core/rgb.h"
+#include "base/rgb.h"
 #include "host/parser/params.h"
 
 namespace lc {

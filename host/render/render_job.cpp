@@ -92,6 +92,7 @@ RenderResult runRender(const RenderOptions& options, const std::atomic<bool>* ca
     result.outputFile = result.cancelled ? partialName(outfile) : outfile;
     if (options.writeImage) {
         OutputSettings out = options.output;
+        out.exrColorAsHalf = scene->film->settings().saveFp16;
         // The pixels are linear RGB in the film's space: name it so the OCIO display transform starts right.
         static const std::map<std::string, std::string> ocioSpaces = {{"srgb", "Linear Rec.709"},
                                                                      {"rec2020", "Linear Rec.2020"},

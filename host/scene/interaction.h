@@ -1,7 +1,7 @@
 // Rays and surface hits shared by shapes, materials, lights and integrators.
 #pragma once
 
-#include "host/core/vecmath.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "base/sampling.h"
 #include "host/accel/scene_geometry.h"
 #include "host/cameras/camera.h"
-#include "host/core/sampling.h"
 #include "host/film/film.h"
 #include "host/lights/light.h"
 #include "host/materials/material.h"

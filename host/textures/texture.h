@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
-#include "host/core/rgb.h"
-#include "host/core/rng.h"
+#include "base/rgb.h"
+#include "base/rng.h"
+#include "base/vecmath.h"
 #include "host/core/transform.h"
-#include "host/core/vecmath.h"
 #include "host/parser/params.h"
 
 namespace lc {

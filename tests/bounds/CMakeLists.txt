@@ -7,6 +7,7 @@ target_link_libraries(test_bounds PRIVATE Threads::Threads)
 lc_add_test(test_bounds_host lc_materials test_host_lobes.cpp ../materials/bxdf_cases.cpp)
 # The same fast-bound tests with the portable lanes of bounds/simd4.h (what CPUs without SSE2 run): the bounds
 # library compiled again with LC_SIMD_PORTABLE, so no code of the SSE2 build is mixed in.
-lc_add_test(test_fast_bounds_portable lc_options test_fast_bounds.cpp ${PROJECT_SOURCE_DIR}/bounds/geometric_bounds.cpp
+lc_add_test(test_fast_bounds_portable lc_base test_fast_bounds.cpp ${PROJECT_SOURCE_DIR}/bounds/geometric_bounds.cpp
             ${PROJECT_SOURCE_DIR}/bounds/material_bounds.cpp)
 target_compile_definitions(test_fast_bounds_portable PRIVATE LC_SIMD_PORTABLE)
+lc_layer_include(test_fast_bounds_portable bounds)

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "host/core/rng.h"
-#include "host/core/vecmath.h"
+#include "base/rng.h"
+#include "base/vecmath.h"
 
 namespace lc {
 namespace bt {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "host/core/rng.h"
-#include "host/core/sampling.h"
+#include "base/rng.h"
+#include "base/sampling.h"
 
 using namespace lc;
 

@@ -5,8 +5,8 @@
 
 #include <memory>
 
+#include "base/rng.h"
 #include "host/accel/scene_geometry.h"
-#include "host/core/rng.h"
 
 namespace lc::test {
 

@@ -5,7 +5,7 @@
 #include <functional>
 #include <memory>
 
-#include "host/core/rng.h"
+#include "base/rng.h"
 #include "host/film/filter.h"
 
 using namespace lc;

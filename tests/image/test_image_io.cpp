@@ -139,6 +139,20 @@ TEST_F(ImageIoTest, ExrRoundTripKeepsAovsAndMetadata) {
     EXPECT_EQ(listDir(), std::vector<std::string>{"out.exr"});
 }
 
+// pbrt-v4's "savefp16" false: colour as float, every bit kept (0.1 is not a half: it would come back 0.099976).
+TEST_F(ImageIoTest, ExrColorAsFloatKeepsEveryBit) {
+    Image img = constantImage(3, 2, 0.1f, 1e-7f, 65520.f);
+    OutputSettings fp32;
+    fp32.exrColorAsHalf = false;
+    writeImage(file("f.exr"), img, fp32);
+    writeImage(file("h.exr"), img, OutputSettings());
+    Image f = readImage(file("f.exr")), h = readImage(file("h.exr"));
+    ASSERT_EQ(f.pixels.size(), img.pixels.size());
+    for (size_t i = 0; i < img.pixels.size(); ++i) EXPECT_EQ(f.pixels[i], img.pixels[i]) << i;
+    EXPECT_NE(h.pixels[0], 0.1f);  // half: rounded
+    EXPECT_NEAR(h.pixels[0], 0.1f, 1e-4f);
+}
+
 TEST_F(ImageIoTest, PngMidGreyThroughStandardView) {
     std::string path = file("grey.png");
     OutputSettings settings;

@@ -2,7 +2,7 @@
 // half-plane, so cuts can be compared with the exact sum over all VPLs.
 #pragma once
 
-#include "host/core/rng.h"
+#include "base/rng.h"
 #include "integrator/many_light_host.h"
 
 namespace lc::test {

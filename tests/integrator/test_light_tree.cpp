@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "host/core/rng.h"
+#include "base/rng.h"
 #include "integrator/light_tree.h"
 
 using namespace lc;
@@ -29,7 +29,7 @@ class TreeBuilders : public ::testing::TestWithParam<TreeBuilder> {};
 TEST_P(TreeBuilders, TreesHoldEveryLightOnceWithConsistentClusters) {
     VPLSet vpls = randomVPLs(2000, 3);
     for (int k = 0; k < kVPLKindCount; ++k) {
-        LightTree t = LightTree::build(vpls, VPLKind(k), GetParam(), 9);
+        LightTree t = LightTree::build(vpls, VPLKind(k), GetParam(), 9, RepresentativeChoice::Random);
         EXPECT_EQ(t.lightCount(), 500u);
         EXPECT_EQ(t.validate(vpls), "") << "kind " << k;
         // Leaves are not stored: n - 1 nodes of 64 bytes.
@@ -40,8 +40,8 @@ TEST_P(TreeBuilders, TreesHoldEveryLightOnceWithConsistentClusters) {
 
 TEST_P(TreeBuilders, BuildIsDeterministic) {
     VPLSet vpls = randomVPLs(20000, 5);
-    LightTree a = LightTree::build(vpls, VPLKind::Oriented, GetParam(), 1);
-    LightTree b = LightTree::build(vpls, VPLKind::Oriented, GetParam(), 1);
+    LightTree a = LightTree::build(vpls, VPLKind::Oriented, GetParam(), 1, RepresentativeChoice::Random);
+    LightTree b = LightTree::build(vpls, VPLKind::Oriented, GetParam(), 1, RepresentativeChoice::Random);
     ASSERT_EQ(a.memoryBytes(), b.memoryBytes());
     ASSERT_EQ(a.root(), b.root());
     for (uint32_t i = 0; i + 1 < a.lightCount(); ++i) {
@@ -52,14 +52,14 @@ TEST_P(TreeBuilders, BuildIsDeterministic) {
 
 TEST_P(TreeBuilders, WildlyUnequalIntensitiesStayFiniteAndAddUp) {
     VPLSet vpls = randomVPLs(4000, 8, true);
-    LightTree t = LightTree::build(vpls, VPLKind::Omni, GetParam(), 2);
+    LightTree t = LightTree::build(vpls, VPLKind::Omni, GetParam(), 2, RepresentativeChoice::Random);
     EXPECT_EQ(t.validate(vpls), "");
     EXPECT_TRUE(t.node(t.root()).intensity.isFinite());
 }
 
 TEST_P(TreeBuilders, SingleAndCoincidentLights) {
     VPLSet one = randomVPLs(1, 1);
-    LightTree t = LightTree::build(one, VPLKind::Omni, GetParam(), 0);
+    LightTree t = LightTree::build(one, VPLKind::Omni, GetParam(), 0, RepresentativeChoice::Random);
     EXPECT_TRUE(isLeaf(t.root()));
     EXPECT_EQ(t.memoryBytes(), 0u);
     VPLSet same;
@@ -70,7 +70,7 @@ TEST_P(TreeBuilders, SingleAndCoincidentLights) {
         v.intensity = RGB(1.f);
         same.lights.push_back(v);
     }
-    LightTree s = LightTree::build(same, VPLKind::Oriented, GetParam(), 0);
+    LightTree s = LightTree::build(same, VPLKind::Oriented, GetParam(), 0, RepresentativeChoice::Random);
     EXPECT_EQ(s.validate(same), "");
     EXPECT_NEAR(s.node(s.root()).intensity.g, 300.f, 1e-3f);
 }
@@ -90,7 +90,8 @@ TEST(LightTree, RepresentativeFrequencyFollowsIntensity) {
     int counts[4] = {0, 0, 0, 0};
     const int builds = 20000;
     for (int s = 0; s < builds; ++s) {
-        LightTree t = LightTree::build(vpls, VPLKind::Omni, TreeBuilder::TopDown, uint64_t(s));
+        LightTree t =
+            LightTree::build(vpls, VPLKind::Omni, TreeBuilder::TopDown, uint64_t(s), RepresentativeChoice::Random);
         counts[t.node(t.root()).representative]++;
     }
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(counts[i] / double(builds), w[i] / 10.0, 0.015) << "light " << i;

@@ -49,7 +49,7 @@ class LightcutBound : public ::testing::TestWithParam<float> {};
 
 TEST_P(LightcutBound, ErrorNeverExceedsTheCutsErrorBound) {
     VPLSet vpls = sceneVPLs(3000, 4);
-    LightForest forest = LightForest::build(vpls, TreeBuilder::TopDown, 1);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::TopDown, 1, RepresentativeChoice::Random);
     test::MockHost host;
     host.blockerZ = 1.f;
     host.blockerHalfWidth = 0.7f;
@@ -89,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(AdaptiveShadow, LightcutBound, ::testing::Values(0.f, 0
 // Refining to the leaves (tiny maxerror, unlimited cut) gives the brute-force sum.
 TEST(Lightcut, ZeroToleranceEqualsBruteForce) {
     VPLSet vpls = sceneVPLs(500, 9);
-    LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 3);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 3, RepresentativeChoice::Random);
     test::MockHost host;
     host.blockerZ = 1.5f;
     host.blockerHalfWidth = 0.5f;
@@ -141,7 +141,7 @@ std::pair<double, double> floorErrorAndCut(const VPLSet& vpls, const LightForest
 // and at the default 2% its mean stays below 2%; cut sizes stay far below the light count (sublinear cost).
 TEST(Lightcut, ErrorFollowsMaxErrorAndCutsStaySmall) {
     VPLSet vpls = sceneVPLs(20000, 21);
-    LightForest forest = LightForest::build(vpls, TreeBuilder::TopDown, 5);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::TopDown, 5, RepresentativeChoice::Random);
     test::MockHost host;
     double meanError[2], meanCut[2];
     const float maxErrors[2] = {0.02f, 0.005f};

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "host/core/rng.h"
+#include "base/rng.h"
 #include "host/lights/diffuse_area_light.h"
 #include "tests/lights/quad_shape.h"
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "host/core/rng.h"
+#include "base/rng.h"
 #include "host/lights/distant_light.h"
 #include "host/lights/point_light.h"
 #include "host/lights/spot_light.h"

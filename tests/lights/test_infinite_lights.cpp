@@ -2,9 +2,9 @@
 
 #include <functional>
 
+#include "base/rng.h"
+#include "base/sampling.h"
 #include "host/core/error.h"
-#include "host/core/rng.h"
-#include "host/core/sampling.h"
 #include "host/lights/infinite_lights.h"
 #include "host/lights/sphere_mapping.h"
 

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "base/rng.h"
 #include "host/core/error.h"
-#include "host/core/rng.h"
 #include "host/lights/diffuse_area_light.h"
 #include "host/lights/distant_light.h"
 #include "host/lights/infinite_lights.h"

@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "host/core/rng.h"
+#include "base/rng.h"
 #include "host/lights/infinite_lights.h"
 #include "host/lights/light.h"
 

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <vector>
 
-#include "host/core/rng.h"
-#include "host/core/sampling.h"
+#include "base/rng.h"
+#include "base/sampling.h"
 
 namespace lc::test {
 

@@ -2,8 +2,8 @@
 // lobes (fixed seeds, pbrt-v4 / Mitsuba style), with a control showing the test detects a small mismatch.
 #include <gtest/gtest.h>
 
-#include "host/core/rng.h"
-#include "host/core/sampling.h"
+#include "base/rng.h"
+#include "base/sampling.h"
 #include "host/materials/bxdfs.h"
 #include "tests/materials/bsdf_checks.h"
 #include "tests/materials/bxdf_cases.h"

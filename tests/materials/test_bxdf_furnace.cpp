@@ -3,8 +3,8 @@
 // (sampling the BxDF, uniform sampling of f) agree.
 #include <gtest/gtest.h>
 
-#include "host/core/rng.h"
-#include "host/core/sampling.h"
+#include "base/rng.h"
+#include "base/sampling.h"
 #include "tests/materials/bsdf_checks.h"
 #include "tests/materials/bxdf_cases.h"
 

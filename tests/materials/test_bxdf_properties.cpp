@@ -2,8 +2,8 @@
 // and agreement of sample() with f() and pdf(). The statistical ones are in test_bxdf_statistics.cpp.
 #include <gtest/gtest.h>
 
-#include "host/core/rng.h"
-#include "host/core/sampling.h"
+#include "base/rng.h"
+#include "base/sampling.h"
 #include "tests/materials/bsdf_checks.h"
 #include "tests/materials/bxdf_cases.h"
 

@@ -3,8 +3,8 @@
 // to simpler BxDFs.
 #include <gtest/gtest.h>
 
-#include "host/core/rng.h"
-#include "host/core/sampling.h"
+#include "base/rng.h"
+#include "base/sampling.h"
 #include "host/materials/bxdfs.h"
 #include "host/materials/coated.h"
 #include "host/materials/fresnel.h"

@@ -2,8 +2,8 @@
 // checkUnused), texture references, the mix material's deterministic choice, and errors.
 #include <gtest/gtest.h>
 
+#include "base/rng.h"
 #include "host/core/error.h"
-#include "host/core/rng.h"
 #include "host/materials/fresnel.h"
 #include "host/materials/material.h"
 #include "host/parser/spectra.h"

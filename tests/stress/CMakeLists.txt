@@ -5,6 +5,7 @@ set(LC_STRESS_TIMEOUT 120)
 function(lc_add_stress_test name library)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest GTest::gtest_main)
+  lc_layer_include(${name} tests)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS stress TIMEOUT ${LC_STRESS_TIMEOUT})
 endfunction()

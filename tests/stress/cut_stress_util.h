@@ -135,7 +135,7 @@ inline CutCaseResult checkCuts(const VPLSet& vpls, const std::vector<Receiver>& 
         // (StressCutsBottomUp.TiedMetricsGiveABalancedTree) is ~2000 deep and would need hours at full size.
         VPLSet prefix = vpls;
         prefix.lights.resize(4096);
-        LightForest small = LightForest::build(prefix, builder, 7);
+        LightForest small = LightForest::build(prefix, builder, 7, RepresentativeChoice::Random);
         bool balanced = true;
         for (int k = 0; k < kVPLKindCount; ++k) {
             int depth = small.trees[size_t(k)].depth();
@@ -145,7 +145,7 @@ inline CutCaseResult checkCuts(const VPLSet& vpls, const std::vector<Receiver>& 
         if (!balanced) return res;
     }
     std::vector<std::array<double, 3>> brute = bruteForce(vpls, rs, host);
-    LightForest forest = LightForest::build(vpls, builder, 7);
+    LightForest forest = LightForest::build(vpls, builder, 7, RepresentativeChoice::Random);
     for (int k = 0; k < kVPLKindCount; ++k) EXPECT_EQ(forest.trees[size_t(k)].validate(vpls), "") << "kind " << k;
     // Both estimators (two and four representatives per node) must stay within the same bounds.
     for (int levels = 1; levels <= 2; ++levels) {

@@ -161,7 +161,7 @@ TEST_P(StressCuts, CoincidentSingleChannelLightsCutOfOneNodeIsExact) {
         v.p = Point3(0.1f, 0.2f, 2.5f);
         v.intensity = RGB(i % 3 == 0 ? 1e-3f : 0.f, i % 3 == 1 ? 1e-3f : 0.f, i % 3 == 2 ? 1e-3f : 0.f);
     }
-    LightForest forest = LightForest::build(vpls, GetParam(), 3);
+    LightForest forest = LightForest::build(vpls, GetParam(), 3, RepresentativeChoice::Random);
     LightcutSettings s;
     s.maxCutSize = 1;
     MockHost host;
@@ -202,7 +202,7 @@ TEST(StressCutsBottomUp, TiedMetricsGiveABalancedTree) {
             v.kind = VPLKind::Omni;
             if (!zero) v.p = Point3(0.f, 0.f, 2.f);
         }
-        LightTree t = LightTree::build(vpls, VPLKind::Omni, TreeBuilder::BottomUp, 1);
+        LightTree t = LightTree::build(vpls, VPLKind::Omni, TreeBuilder::BottomUp, 1, RepresentativeChoice::Random);
         EXPECT_EQ(t.validate(vpls), "");
         EXPECT_LE(t.depth(), 2 * 11 + 1);  // 2048 = 2^11 leaves
     }

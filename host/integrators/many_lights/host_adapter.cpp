@@ -2,9 +2,9 @@
 
 #include <array>
 
+#include "base/rng.h"
+#include "base/sampling.h"
 #include "host/core/memory.h"
-#include "host/core/rng.h"
-#include "host/core/sampling.h"
 #include "host/lights/diffuse_area_light.h"
 #include "host/lights/distant_light.h"
 #include "host/lights/point_light.h"

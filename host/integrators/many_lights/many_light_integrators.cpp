@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "host/integrators/many_lights/host_adapter.h"
+#include "host/integrators/many_lights/settings_reader.h"
 #include "integrator/lightcut.h"
 #include "integrator/vpl_generator.h"
 
@@ -96,7 +97,7 @@ class VPLIntegrator final : public VPLIntegratorBase {
   public:
     using VPLIntegratorBase::VPLIntegratorBase;
     std::string name() const override { return "vpl"; }
-    std::string toString() const override { return "vpl " + vplSettings_.toString(); }
+    std::string toString() const override { return "vpl " + settingsText(vplSettings_); }
 
   private:
     RGB shade(const ShadingPoint& sp, Counters& c, int, int) const override {
@@ -118,13 +119,13 @@ class LightcutsIntegrator final : public VPLIntegratorBase {
         : VPLIntegratorBase(scene, vs), settings_(ls) {}
     std::string name() const override { return "lightcuts"; }
     std::string toString() const override {
-        return "lightcuts " + vplSettings_.toString() + " " + settings_.toString();
+        return "lightcuts " + settingsText(vplSettings_) + " " + settingsText(settings_);
     }
 
   private:
     void preprocessMore(RenderContext& ctx) override {
-        uint64_t treeSeed = settings_.treeSeed >= 0 ? uint64_t(settings_.treeSeed) : vplSettings_.seed;
-        forest_ = LightForest::build(vpls_, settings_.builder, treeSeed, settings_.representatives);
+        forest_ = LightForest::build(vpls_, settings_.builder, settings_.treeSeedOr(vplSettings_.seed),
+                                     settings_.representatives);
         // The absolute floor: minerror times the mean radiance of a coarse pass over the image (without a
         // floor), so that dark and shadowed points stop refining at an error nobody can see.
         evaluator_ = std::make_unique<LightcutEvaluator>(vpls_, forest_, host_, settings_, 0.f);
@@ -206,12 +207,12 @@ class LightcutsIntegrator final : public VPLIntegratorBase {
 }  // namespace
 
 std::unique_ptr<Integrator> createVPLIntegrator(const ParameterDictionary& params, const Scene& scene) {
-    return std::make_unique<VPLIntegrator>(scene, VPLSettings::fromParams(params));
+    return std::make_unique<VPLIntegrator>(scene, readSettings<VPLSettings>(params));
 }
 
 std::unique_ptr<Integrator> createLightcutsIntegrator(const ParameterDictionary& params, const Scene& scene) {
-    VPLSettings vs = VPLSettings::fromParams(params);
-    LightcutSettings ls = LightcutSettings::fromParams(params);
+    VPLSettings vs = readSettings<VPLSettings>(params);
+    LightcutSettings ls = readSettings<LightcutSettings>(params);
     return std::make_unique<LightcutsIntegrator>(scene, vs, ls);
 }
 

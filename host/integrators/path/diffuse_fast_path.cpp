@@ -2,7 +2,7 @@
 // (keep the two in step: tests/render/test_diffuse_fast_path.cpp compares their images).
 #include "host/integrators/path/diffuse_fast_path.h"
 
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 #include "host/integrators/path/path_tracer.h"
 #include "host/lights/diffuse_area_light.h"
 #include "host/materials/material.h"

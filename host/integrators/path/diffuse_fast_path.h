@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "host/core/rgb.h"
-#include "host/core/vecmath.h"
+#include "base/rgb.h"
+#include "base/vecmath.h"
 
 namespace lc {
 

@@ -1,4 +1,4 @@
-#include "host/core/sampling.h"
+#include "base/sampling.h"
 
 #include <algorithm>
 #include <cstddef>

@@ -1,8 +1,11 @@
-// LightcutSettings::fromParams: defaults (docs/lightcuts.md) and errors at the parameter's location.
+// The bundled host's reading of the many-light settings (host/integrators/many_lights/settings_reader.h):
+// defaults, every parameter read, and errors at the parameter's location.
 #include <gtest/gtest.h>
 
 #include "host/core/error.h"
+#include "host/integrators/many_lights/settings_reader.h"
 #include "integrator/lightcut.h"
+#include "integrator/vpl_generator.h"
 
 using namespace lc;
 
@@ -38,11 +41,11 @@ ParsedParameter floatParam(const std::string& name, float v, int line) {
 
 const FileLoc kLoc{"scene.pbrt", 2, 1};
 
-// The error's line, or 0 when fromParams accepts the parameters.
+// The error's line, or 0 when the parameters are accepted.
 int errorLine(ParsedParameterVector params, std::string* message = nullptr) {
     ParameterDictionary dict(std::move(params), kLoc);
     try {
-        LightcutSettings::fromParams(dict);
+        readSettings<LightcutSettings>(dict);
     } catch (const SceneError& e) {
         if (message) *message = e.message();
         return e.location().line;
@@ -54,13 +57,13 @@ int errorLine(ParsedParameterVector params, std::string* message = nullptr) {
 
 TEST(LightcutSettings, Defaults) {
     ParameterDictionary empty({}, kLoc);
-    LightcutSettings s = LightcutSettings::fromParams(empty);
+    LightcutSettings s = readSettings<LightcutSettings>(empty);
     EXPECT_EQ(s.maxError, 0.02f);
     EXPECT_EQ(s.maxCutSize, 1000);
     EXPECT_EQ(s.minError, 1e-4f);
     EXPECT_EQ(s.builder, TreeBuilder::BottomUp);
     EXPECT_EQ(s.representatives, RepresentativeChoice::Central);
-    EXPECT_EQ(s.treeSeed, -1);
+    EXPECT_FALSE(s.treeSeed.has_value());
     EXPECT_EQ(s.adaptiveShadow, 0.f);
     EXPECT_TRUE(s.occlusionCulling);
     EXPECT_EQ(s.penumbraScale, 0.25f);
@@ -74,21 +77,21 @@ TEST(LightcutSettings, ReadsEveryParameter) {
                               floatParam("adaptiveshadow", 0.25f, 9), boolParam("occlusionculling", false, 10),
                               floatParam("penumbrascale", 1.f, 11), intParam("estimatelevels", 2, 12)},
                              kLoc);
-    LightcutSettings s = LightcutSettings::fromParams(dict);
+    LightcutSettings s = readSettings<LightcutSettings>(dict);
     EXPECT_EQ(s.maxError, 0.01f);
     EXPECT_EQ(s.maxCutSize, 50);
     EXPECT_EQ(s.minError, 0.f);
     EXPECT_EQ(s.builder, TreeBuilder::TopDown);
     EXPECT_EQ(s.representatives, RepresentativeChoice::Random);
     EXPECT_EQ(s.treeSeed, 9);
+    EXPECT_EQ(s.treeSeedOr(4), 9u);
     EXPECT_EQ(s.adaptiveShadow, 0.25f);
     EXPECT_FALSE(s.occlusionCulling);
     EXPECT_EQ(s.penumbraScale, 1.f);
     EXPECT_EQ(s.estimateLevels, 2);
-    EXPECT_NE(s.toString().find("penumbrascale 1"), std::string::npos);
-    EXPECT_NE(s.toString().find("estimatelevels 2"), std::string::npos);
-    EXPECT_NE(s.toString().find("representative random"), std::string::npos);
-    EXPECT_NE(s.toString().find("occlusionculling false"), std::string::npos);
+    EXPECT_EQ(settingsText(s),
+              "maxerror 0.01 maxcutsize 50 minerror 0 treebuilder topdown representative random treeseed 9 "
+              "adaptiveshadow 0.25 occlusionculling false penumbrascale 1 estimatelevels 2");
 }
 
 TEST(LightcutSettings, BadValuesFailAtTheirLine) {
@@ -114,4 +117,32 @@ TEST(LightcutSettings, TreeSeedNeedsRandomRepresentatives) {
     EXPECT_EQ(errorLine({intParam("treeseed", 3, 4)}, &msg), 4);
     EXPECT_NE(msg.find("representative"), std::string::npos) << msg;
     EXPECT_EQ(errorLine({intParam("treeseed", 3, 4), stringParam("representative", "random", 5)}), 0);
+}
+
+TEST(VPLSettings, DefaultsAndEveryParameter) {
+    VPLSettings d = readSettings<VPLSettings>(ParameterDictionary({}, kLoc));
+    EXPECT_EQ(d.vplCount, 10000);
+    EXPECT_EQ(d.maxDepth, 5);
+    EXPECT_EQ(d.minDistance, 0.01f);
+    EXPECT_EQ(d.seed, 0);
+    VPLSettings s = readSettings<VPLSettings>(ParameterDictionary(
+        {intParam("vpls", 500, 3), intParam("maxdepth", 1, 4), floatParam("mindist", 0.f, 5), intParam("vplseed", 7, 6)},
+        kLoc));
+    EXPECT_EQ(settingsText(s), "vpls 500 maxdepth 1 mindist 0 vplseed 7");
+}
+
+TEST(VPLSettings, BadValuesFailAtTheirLine) {
+    auto line = [](ParsedParameterVector params) {
+        try {
+            readSettings<VPLSettings>(ParameterDictionary(std::move(params), kLoc));
+        } catch (const SceneError& e) {
+            return e.location().line;
+        }
+        return 0;
+    };
+    EXPECT_EQ(line({intParam("vpls", 0, 3)}), 3);
+    EXPECT_EQ(line({intParam("vpls", 2000000000, 4)}), 4);  // refused up front: more than half the memory
+    EXPECT_EQ(line({intParam("maxdepth", 0, 5)}), 5);
+    EXPECT_EQ(line({floatParam("mindist", -1.f, 6)}), 6);
+    EXPECT_EQ(line({floatParam("vpls", 1.5f, 7)}), 7);  // the wrong type
 }

@@ -1,0 +1,38 @@
+# The layers include only downward: base <- bounds <- integrator <- host (../shared/design/architecture.md).
+#   cmake -DROOT=<source dir> -P check_layers.cmake
+# Fails, naming the file and line, when a file of base/, bounds/ or integrator/ includes a header of a layer above
+# its own (or of tests/ or fuzz/). The build enforces the same through each target's include root; this check
+# says it in words and also covers headers no target compiles.
+set(layers base bounds integrator host)
+set(violations "")
+list(LENGTH layers count)
+math(EXPR last "${count} - 2")
+foreach(rank RANGE 0 ${last})
+  list(GET layers ${rank} layer)
+  math(EXPR first_forbidden "${rank} + 1")
+  set(forbidden tests fuzz)
+  foreach(above RANGE ${first_forbidden} 3)
+    list(GET layers ${above} name)
+    list(APPEND forbidden ${name})
+  endforeach()
+  list(JOIN forbidden "|" pattern)
+  file(GLOB_RECURSE sources ${ROOT}/${layer}/*.h ${ROOT}/${layer}/*.cpp ${ROOT}/${layer}/*.inc)
+  foreach(source ${sources})
+    # One list element per line, empty lines and semicolons kept, so that the numbers are the file's lines.
+    file(READ ${source} text)
+    string(REPLACE ";" "\\;" text "${text}")
+    string(REPLACE "\n" ";" lines "${text}")
+    set(number 0)
+    foreach(line IN LISTS lines)
+      math(EXPR number "${number} + 1")
+      if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*[\"<](${pattern})/")
+        file(RELATIVE_PATH rel ${ROOT} ${source})
+        string(APPEND violations "${rel}:${number}: ${layer}/ includes ${CMAKE_MATCH_1}/: ${line}\n")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(violations)
+  message(FATAL_ERROR "includes that point up the layers (base <- bounds <- integrator <- host):\n${violations}")
+endif()
+message(STATUS "layers: base, bounds and integrator include nothing above them")
