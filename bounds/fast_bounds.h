@@ -176,4 +176,19 @@ inline float cosineBoundConeFast(const CosineBox& box, const DirectionCone& cone
     return std::min(1.f, std::max(0.f, m * cb + sm * sb + kFastCosineSlack));
 }
 
+// The material bound of Lambertian lobes (Lightcuts 4.1, "material term"): rho / pi times the largest cosine
+// between the shading normal and the directions y - p = -(p - y) toward the lights, the normal on wo's side for
+// the reflection and on the other side for the transmission. `normal` is the shading normal, `woZ` the cosine
+// of wo against it; the host's BSDFs are 0 for grazing wo (woZ == 0), and so is the bound. The float products
+// may round ~1e-7 (relative) below the exact bound: the caller's margin (clusterErrorBound: 1 + 1e-5) covers it.
+inline float diffuseBoundFast(float reflectance, float transmittance, float woZ, const Vec3& normal,
+                              const CosineBox& pointMinusLights) {
+    if (woZ == 0) return 0;
+    Vec3 n = woZ > 0 ? normal : -normal;
+    float m = 0;
+    if (reflectance > 0) m += reflectance * kInvPi * std::max(0.f, pointMinusLights.maxCos(-n));
+    if (transmittance > 0) m += transmittance * kInvPi * std::max(0.f, pointMinusLights.maxCos(n));
+    return m;
+}
+
 }  // namespace lc

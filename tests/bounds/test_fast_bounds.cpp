@@ -191,6 +191,43 @@ TEST(FastBounds, MaterialBoundNeverBelowTheWorldBoxBound) {
     EXPECT_LT(p90, 1.01);
 }
 
+// diffuseBoundFast (the cut's Lambertian path) against the double-precision world-box bound of the same lobes:
+// never below it beyond float rounding, and at most the cosines' slack above.
+TEST(FastBounds, DiffuseBoundNeverBelowTheWorldBoxBound) {
+    TestRng r(405);
+    int below = 0, configs = 0, grazing = 0;
+    double worst = 0;
+    for (int i = 0; i < kConfigs / 4; ++i) {
+        MaterialLobes lobes;
+        if (r.chance(0.8)) lobes.diffuseReflectance = float(r.u());
+        if (r.chance(0.3)) lobes.diffuseTransmittance = float(r.u());
+        Frame frame = Frame::fromZ(normalize(uniformSphere(r).f()));
+        D3 wo = uniformSphere(r);
+        if (r.chance(0.05)) wo.z = 0;  // grazing: both are 0
+        Vec3 woLocal = wo.z == 0 ? Vec3(float(wo.x), float(wo.y), 0.f) : normalize(wo.f());
+        Bounds3 v = randomVectorBox(r);
+        Bounds3 toLights(-v.pMax, -v.pMin);
+        float exact = materialBoundBox(lobes, woLocal, toLights, frame);
+        float fast = diffuseBoundFast(lobes.diffuseReflectance, lobes.diffuseTransmittance, woLocal.z, frame.z,
+                                      CosineBox(v));
+        if (woLocal.z == 0) {
+            EXPECT_EQ(fast, 0.f);
+            ++grazing;
+            continue;
+        }
+        if (relativeDistanceFromOrigin(v) < 1e-5) continue;  // as above: the double path's own slack
+        // The float products round: up to ~1e-7 (relative) below the exact bound on 5 of 181k configurations;
+        // clusterErrorBound's factor 1 + 1e-5 covers that, so anything more than 1e-6 below counts.
+        below += double(fast) * (1 + 1e-6) < exact;
+        worst = std::max(worst, double(fast) - exact);
+        ++configs;
+    }
+    RecordProperty("largest_excess", std::to_string(worst));
+    EXPECT_EQ(below, 0) << "of " << configs;
+    EXPECT_LE(worst, 2 * kInvPi * 3 * kFastCosineSlack);  // two lobes, each within maxCos's 3 slacks (above)
+    EXPECT_GT(grazing, 0);
+}
+
 TEST(FastBounds, MaterialBoundRefusesFramesThatAreNotOrthonormal) {
     Frame skew(Vec3(1, 0, 0), Vec3(0.01f, 1, 0), Vec3(0, 0, 1));
     EXPECT_FALSE(isOrthonormalForFastBounds(skew));
