@@ -19,7 +19,7 @@ namespace {
 
 // A triangle that blocked one of the cut's shadow rays: its shadow volume from the ray's origin, and the side
 // of the shading point's tangent plane the ray went to (the unit normal on that side). Only rays to that side
-// start at that origin (ManyLightHost::visibleOrBlocker), so only clusters wholly on it can be culled.
+// start at that origin (ManyLightHost::transmittanceOrBlocker), so only clusters wholly on it can be culled.
 // The triangle's patch (OccluderPatch) extends its volume to clusters that need several triangles to hide them;
 // its PatchShadow is set up the first time a cluster is not hidden by the triangle alone.
 struct Blocker {
@@ -44,7 +44,7 @@ struct Blocker {
 // What the cut knows of one child of a node: its representative's unshadowed M G and visibility.
 struct ChildRep {
     RGB mg;                   // M G at unit intensity of the child's representative
-    float v = 0;              // its visibility: 1 or 0 from a shadow ray, or the adaptive test's ratio
+    RGB v;                    // its visibility: the shadow ray's transmittance, or the adaptive test's ratio
     bool estimatedV = false;  // v is the ratio, not a ray
     int32_t blocker = -1;     // a triangle that blocked its ray (index into the cut's blockers), or -1
     bool hidden = false;      // the child's whole box lies in a blocker's shadow volume: V = 0 for all its lights
@@ -108,7 +108,7 @@ class Cut {
     RGB intensityOf(const LightTree& tree, uint32_t ref) const;
     bool blocks(int32_t blocker, VPLKind kind, const LightTreeNode* node, uint32_t light);
     RGB unitMG(uint32_t light) const;
-    float visibility(uint32_t light, float limit, bool wantBlocker);
+    RGB visibility(uint32_t light, float limit, bool wantBlocker);
     ChildRep evalChild(uint32_t light, const RGB& intensity, VPLKind kind, const LightTreeNode* inner, float limit,
                        int32_t knownBlocker);
     void consider(uint32_t ref, VPLKind kind, const LightTree& tree, const ChildRep* known,
@@ -127,7 +127,7 @@ class Cut {
     CutScratch& s_;
     CutStats st_;
     RGB total_{0.f};
-    int visibleRays_ = 0;
+    RGB transmittanceSum_;        // of the shadow rays cast so far (their count where there are no media)
     float skippedLeafBound_ = 0;  // the unshadowed contributions of leaves whose ray was skipped
     bool lastEstimated_ = false;  // of the last visibility(): the ratio, not a ray
     int32_t lastBlocker_ = -1;    // of the last visibility(): the blocker it kept, or -1
@@ -186,29 +186,32 @@ RGB Cut::unitMG(uint32_t light) const {
     return vplUnshadowed(unit, sp_, vpls_.minDist2);
 }
 
-// The visibility of `light` (one shadow ray, or the adaptive test's ratio); `limit` bounds what depends on it.
+// The visibility of `light` (one shadow ray's transmittance, or the adaptive test's ratio); `limit` bounds what
+// depends on it.
 // With `wantBlocker`, a triangle that blocks the ray is kept in the cut's blockers (its index in lastBlocker_):
 // a cluster behind it, inside its shadow volume from the ray's origin, is then occluded as a whole
 // (bounds/visibility_bounds.h).
-float Cut::visibility(uint32_t light, float limit, bool wantBlocker) {
+RGB Cut::visibility(uint32_t light, float limit, bool wantBlocker) {
     lastEstimated_ = false;
     lastBlocker_ = -1;
     // A representative whose cluster can contribute at most `adaptiveShadow` times the current threshold gets the
-    // share of visible rays so far in this cut instead of its own ray. Its error stays within its bound.
+    // mean transmittance of the rays so far in this cut (without media: the share of visible rays) instead of its
+    // own ray. Its error stays within its bound.
     if (settings_.adaptiveShadow > 0 && st_.shadowRays >= kMinTested &&
         limit <= settings_.adaptiveShadow * threshold()) {
         st_.shadowRaysSkipped++;
         lastEstimated_ = true;
-        return float(visibleRays_) / float(st_.shadowRays);
+        float n = float(st_.shadowRays);
+        return RGB(transmittanceSum_.r / n, transmittanceSum_.g / n, transmittanceSum_.b / n);
     }
     st_.shadowRays++;
     const VPL& v = vpls_.lights[light];
-    bool visible;
+    RGB t;
     if (wantBlocker && settings_.occlusionCulling) {
         bool found = false;
         OccluderTriangle tri;
-        visible = v.kind == VPLKind::Directional ? host_.visibleTowardOrBlocker(sp_, -v.n, &tri, &found)
-                                                 : host_.visibleOrBlocker(sp_, v.p, &tri, &found);
+        t = v.kind == VPLKind::Directional ? host_.transmittanceTowardOrBlocker(sp_, -v.n, &tri, &found)
+                                           : host_.transmittanceOrBlocker(sp_, v.p, &tri, &found);
         // The side of the tangent plane the ray went to (an origin is only shared on one side), where the host's
         // float test of that side cannot have come out the other way.
         Vec3 toLight = v.kind == VPLKind::Directional ? -v.n : v.p - sp_.p;
@@ -220,10 +223,10 @@ float Cut::visibility(uint32_t light, float limit, bool wantBlocker) {
             s_.blockers.push_back({*volume, side > 0 ? sp_.ng : -sp_.ng, tri.patch, tri.rayOrigin, false, {}});
         }
     } else {
-        visible = vplVisible(v, sp_, host_);
+        t = vplTransmittance(v, sp_, host_);
     }
-    visibleRays_ += visible;
-    return visible ? 1.f : 0.f;
+    transmittanceSum_ += t;
+    return t;
 }
 
 // M G and V of a child's representative `light`; `inner` is the child's node (null for a leaf). A child behind
@@ -243,7 +246,7 @@ ChildRep Cut::evalChild(uint32_t light, const RGB& intensity, VPLKind kind, cons
     c.estimatedV = lastEstimated_;
     c.blocker = lastBlocker_;
     c.hidden = inner && blocks(c.blocker, kind, inner, light);
-    c.occluded = c.v == 0 || c.hidden;
+    c.occluded = c.v.isBlack() || c.hidden;
     return c;
 }
 
@@ -259,7 +262,7 @@ void Cut::considerLeaf(uint32_t light, VPLKind kind, const ChildRep* known) {
     const VPL& v = vpls_.lights[light];
     ChildRep c = known ? *known : evalChild(light, v.intensity, kind, nullptr, kInfinity, -1);
     RGB unshadowed = c.mg * v.intensity;
-    float vis = c.v;
+    RGB vis = c.v;
     if (c.estimatedV) {
         // A leaf's estimate must be its own: its ray, or the ratio counted in the error bound.
         vis = visibility(light, unshadowed.luminance(), false);
@@ -326,7 +329,7 @@ void Cut::consider(uint32_t ref, VPLKind kind, const LightTree& tree, const Chil
     }
     // Whether some representative's light is visible and another's occluded (a representative's ray that reaches
     // its light never has a blocker, so these are two different representatives).
-    bool anyVisible = n.child[0].v > 0 || n.child[1].v > 0;
+    bool anyVisible = !n.child[0].v.isBlack() || !n.child[1].v.isBlack();
     bool anyOccluded = n.child[0].occluded || n.child[1].occluded;
     if (settings_.estimateLevels == 2)
         estimateFromGrandchildren(node, tree, kind, bound, share, &n, &anyVisible, &anyOccluded);
@@ -367,7 +370,7 @@ void Cut::estimateFromGrandchildren(const LightTreeNode& node, const LightTree& 
                                      n->child[k].blocker);
             grand.known[k] = true;
             n->estimate += grand.rep[k].mg * intensity * grand.rep[k].v;
-            *anyVisible |= grand.rep[k].v > 0;
+            *anyVisible |= !grand.rep[k].v.isBlack();
             *anyOccluded |= grand.rep[k].occluded;
         }
     }

@@ -15,29 +15,33 @@
 
 namespace lc {
 
-// How a shading point's surface scatters light, as the integrators need it.
+// How a shading point scatters light, as the integrators need it: a surface's BSDF, or in a participating medium
+// its phase function (times the medium's albedo, if the host folds it in here rather than into the strength).
 class SurfaceResponse {
   public:
     virtual ~SurfaceResponse() = default;
-    // f(wo, wi) * |cos(theta_i)| with respect to the shading normal; wi is a unit world direction.
+    // f(wo, wi) * |cos(theta_i)| with respect to the shading normal; wi is a unit world direction. In a medium:
+    // the phase function p(wo, wi), with no cosine.
     virtual RGB fCos(const Vec3& wi) const = 0;
-    // The non-delta lobes in the shading frame, for material bounds (bounds/material_bounds.h).
+    // The non-delta lobes in the shading frame, for material bounds (bounds/material_bounds.h). In a medium:
+    // no lobes but otherMax, an upper bound of the phase function over all directions.
     virtual const MaterialLobes& lobes() const = 0;
     // Shading frame (z = shading normal) in which lobes() and woLocal() are expressed.
     virtual const Frame& frame() const = 0;
     virtual Vec3 woLocal() const = 0;
 };
 
-// A non-specular surface point where lights are gathered: seen from the camera (after following delta lobes)
-// or reached by a light path (where an indirect VPL is left).
+// A non-specular point where lights are gathered: seen from the camera (after following delta lobes) or
+// reached by a light path (where an indirect VPL is left). On a surface, or in a participating medium, where it
+// has no normals (both zero): then no cosine bounds its material term and no blocker is reported for it.
 struct ShadingPoint {
     Point3 p;
-    Normal3 ng;          // geometric normal (unit)
-    Normal3 ns;          // shading normal (unit)
+    Normal3 ng;          // geometric normal (unit); zero in a medium
+    Normal3 ns;          // shading normal (unit); zero in a medium
     Vec3 wo;             // unit, toward the viewer / previous path vertex
     float time = 0;
     const SurfaceResponse* surface = nullptr;
-    uint32_t opaqueHostData = 0;  // for the host's own use (e.g. thread-local slot)
+    bool inMedium() const { return ng.x == 0 && ng.y == 0 && ng.z == 0; }
 };
 
 // An emitter as the VPL generator sees it.
@@ -100,31 +104,32 @@ class ManyLightHost {
     virtual std::optional<std::pair<Vec3, RGB>> sampleScatter(const ShadingPoint& sp, float uc,
                                                               Point2 u) const = 0;
 
-    // --- Visibility ---
-    // True when the segment from sp to point q is unoccluded (ends short of q by a relative epsilon).
-    virtual bool visible(const ShadingPoint& sp, const Point3& q) const = 0;
-    // True when nothing blocks the ray from sp toward direction w (to infinity).
-    virtual bool visibleToward(const ShadingPoint& sp, const Vec3& w) const = 0;
-    // visible(sp, q), and when the segment is blocked by an opaque triangle, that triangle and the origin of
-    // the ray it blocked (true in *found): lightcuts then tests whole clusters against it
+    // --- Visibility: transmittance, per channel in [0, 1] (0 or 1 where there are no media) ---
+    // Of the segment from sp to point q (ending short of q by a relative epsilon).
+    virtual RGB transmittance(const ShadingPoint& sp, const Point3& q) const = 0;
+    // Of the ray from sp toward direction w, to infinity.
+    virtual RGB transmittanceToward(const ShadingPoint& sp, const Vec3& w) const = 0;
+    // transmittance(sp, q), and when the segment is blocked by an opaque triangle, that triangle and the origin
+    // of the ray it blocked (true in *found): lightcuts then tests whole clusters against it
     // (bounds/visibility_bounds.h), optionally with the disc of the triangle's mesh around it (blocker->patch,
     // whose positions must stay valid while the host lives). The host must start every shadow ray from sp
     // toward points on the same side of sp's geometric tangent plane (the sign of dot(q - sp.p, sp.ng)) at that
-    // same origin, as an offset that depends only on that sign does. A host that cannot tell keeps this default,
-    // which reports no triangle; the bundled one reports them in static scenes without alpha masks or media.
-    virtual bool visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
-                                  bool* found) const {
+    // same origin, as an offset that depends only on that sign does. A triangle inside a medium still blocks; a
+    // medium itself never does (its transmittance is > 0). A host that cannot tell keeps this default, which
+    // reports no triangle; the bundled one reports them in static scenes without alpha masks or media.
+    virtual RGB transmittanceOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
+                                       bool* found) const {
         *found = false;
         (void)blocker;
-        return visible(sp, q);
+        return transmittance(sp, q);
     }
-    // visibleToward(sp, w) with the blocking triangle reported in the same way (the side: the sign of
+    // transmittanceToward(sp, w) with the blocking triangle reported in the same way (the side: the sign of
     // dot(w, sp.ng)), for directional lights.
-    virtual bool visibleTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
-                                        bool* found) const {
+    virtual RGB transmittanceTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
+                                             bool* found) const {
         *found = false;
         (void)blocker;
-        return visibleToward(sp, w);
+        return transmittanceToward(sp, w);
     }
 };
 

@@ -35,9 +35,9 @@ RGB vplUnshadowed(const VPL& v, const ShadingPoint& sp, float minDist2) {
     return sp.surface->fCos(wi) * v.intensity * (e * clampedInverseSquare(d2, minDist2));
 }
 
-bool vplVisible(const VPL& v, const ShadingPoint& sp, const ManyLightHost& host) {
-    if (v.kind == VPLKind::Directional) return host.visibleToward(sp, -v.n);
-    return host.visible(sp, v.p);
+RGB vplTransmittance(const VPL& v, const ShadingPoint& sp, const ManyLightHost& host) {
+    if (v.kind == VPLKind::Directional) return host.transmittanceToward(sp, -v.n);
+    return host.transmittance(sp, v.p);
 }
 
 namespace {

@@ -34,7 +34,7 @@ VPLSet generateVPLs(const ManyLightHost& host, const VPLSettings& settings);
 
 // M G I of one VPL at a shading point, without visibility (what both brute force and lightcuts estimate).
 RGB vplUnshadowed(const VPL& vpl, const ShadingPoint& sp, float minDist2);
-// Visibility of one VPL from a shading point.
-bool vplVisible(const VPL& vpl, const ShadingPoint& sp, const ManyLightHost& host);
+// Transmittance from a shading point to one VPL (0 or 1 without media).
+RGB vplTransmittance(const VPL& vpl, const ShadingPoint& sp, const ManyLightHost& host);
 
 }  // namespace lc

@@ -24,10 +24,25 @@ struct LambertSurface final : SurfaceResponse {
     Vec3 woLocal() const override { return f.toLocal(wo); }
 };
 
-// Visibility: a segment is blocked when it crosses the plane z = blockerZ inside |x| < blockerHalfWidth.
+// A point in a participating medium: an isotropic phase function 1 / (4 pi) times an albedo, no normal.
+struct IsotropicMedium final : SurfaceResponse {
+    Frame f = Frame::fromZ(Vec3(0, 0, 1));  // any orthonormal frame: nothing is bounded by a cosine
+    RGB albedo;
+    Vec3 wo;
+    MaterialLobes lobeSet;
+    IsotropicMedium(const RGB& a, const Vec3& w) : albedo(a), wo(w) { lobeSet.otherMax = a.maxComponent() / (4 * kPi); }
+    RGB fCos(const Vec3&) const override { return albedo / (4 * kPi); }
+    const MaterialLobes& lobes() const override { return lobeSet; }
+    const Frame& frame() const override { return f; }
+    Vec3 woLocal() const override { return f.toLocal(wo); }
+};
+
+// Visibility: a segment is blocked when it crosses the plane z = blockerZ inside |x| < blockerHalfWidth; with
+// fogSigma, the whole space is a homogeneous medium of that extinction per channel (transmittance exp(-sigma d)).
 class MockHost : public ManyLightHost {
   public:
     float blockerZ = 1e9f, blockerHalfWidth = 0;
+    RGB fogSigma;
     size_t emitterCount() const override { return 0; }
     EmitterInfo emitter(size_t) const override { return {}; }
     std::optional<EmitterPoint> sampleEmitterPoint(size_t, Point2) const override { return std::nullopt; }
@@ -40,9 +55,11 @@ class MockHost : public ManyLightHost {
     std::optional<std::pair<Vec3, RGB>> sampleScatter(const ShadingPoint&, float, Point2) const override {
         return std::nullopt;
     }
-    bool visible(const ShadingPoint& sp, const Point3& q) const override { return !blocked(sp.p, q); }
-    bool visibleToward(const ShadingPoint& sp, const Vec3& w) const override {
-        return !blocked(sp.p, sp.p + w * 1e4f);
+    RGB transmittance(const ShadingPoint& sp, const Point3& q) const override {
+        return blocked(sp.p, q) ? RGB(0.f) : rgbExp(fogSigma * -length(q - sp.p));
+    }
+    RGB transmittanceToward(const ShadingPoint& sp, const Vec3& w) const override {
+        return blocked(sp.p, sp.p + w * 1e4f) ? RGB(0.f) : (fogSigma.isBlack() ? RGB(1.f) : RGB(0.f));
     }
     bool blocked(const Point3& a, const Point3& b) const {
         if ((a.z - blockerZ) * (b.z - blockerZ) >= 0) return false;

@@ -35,7 +35,7 @@ VPLSet sceneVPLs(size_t n, uint64_t seed) {
 RGB exactSum(const VPLSet& vpls, const ShadingPoint& sp, const ManyLightHost& host) {
     RGB L(0.f);
     for (const VPL& v : vpls.lights)
-        if (vplVisible(v, sp, host)) L += vplUnshadowed(v, sp, vpls.minDist2);
+        L += vplUnshadowed(v, sp, vpls.minDist2) * vplTransmittance(v, sp, host);
     return L;
 }
 
@@ -85,6 +85,46 @@ TEST_P(LightcutBound, ErrorNeverExceedsTheCutsErrorBound) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AdaptiveShadow, LightcutBound, ::testing::Values(0.f, 0.3f, 0.9f));
+
+// Gather points in a participating medium (no normals, an isotropic phase function as their material term) and
+// shadow rays that return a transmittance in (0, 1) per channel (homogeneous fog) besides the blocker's 0:
+// refined to the leaves the cut is the brute-force sum, and at the default maxerror its error stays within its
+// bound, as on surfaces.
+TEST(Lightcut, MediumPointsAndTransmittance) {
+    VPLSet vpls = sceneVPLs(2000, 21);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 2, RepresentativeChoice::Random);
+    test::MockHost host;
+    host.blockerZ = 1.f;
+    host.blockerHalfWidth = 0.6f;
+    host.fogSigma = RGB(0.1f, 0.3f, 0.6f);
+    LightcutSettings exact;
+    exact.maxError = 1e-9f;
+    exact.maxCutSize = 100000;
+    LightcutEvaluator leaves(vpls, forest, host, exact, 0.f), cuts(vpls, forest, host, LightcutSettings{}, 0.f);
+    RNG rng(5);
+    double relativeError = 0;
+    int lit = 0;
+    for (int i = 0; i < 200; ++i) {
+        test::IsotropicMedium medium(RGB(0.8f, 0.6f, 0.4f), normalize(Vec3(rng.uniform() - 0.5f, 0.3f, 1)));
+        ShadingPoint sp;
+        sp.p = Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, rng.uniform() * 1.5f);
+        sp.wo = medium.wo;
+        sp.surface = &medium;
+        ASSERT_TRUE(sp.inMedium());
+        RGB truth = exactSum(vpls, sp, host);
+        CutStats all, st;
+        RGB sum = leaves.evaluate(sp, &all);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(sum[c], truth[c], 1e-4f * truth[c] + 1e-9f) << "point " << i;
+        RGB est = cuts.evaluate(sp, &st);
+        EXPECT_LE(std::abs(est.luminance() - truth.luminance()), st.errorBound * 1.001f + 1e-7f) << "point " << i;
+        if (truth.luminance() == 0) continue;  // under the blocker: every light is hidden
+        EXPECT_LT(st.cutSize, all.cutSize);
+        relativeError += std::abs(est.luminance() - truth.luminance()) / truth.luminance();
+        ++lit;
+    }
+    EXPECT_GT(lit, 100);
+    EXPECT_LT(relativeError / lit, 0.02);  // the mean relative error of the default cuts
+}
 
 // Refining to the leaves (tiny maxerror, unlimited cut) gives the brute-force sum.
 TEST(Lightcut, ZeroToleranceEqualsBruteForce) {

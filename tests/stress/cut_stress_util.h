@@ -111,7 +111,7 @@ inline std::vector<std::array<double, 3>> bruteForce(const VPLSet& vpls, const s
         double s[3] = {0, 0, 0};
         for (const VPL& v : vpls.lights) {
             RGB u = vplUnshadowed(v, sp, vpls.minDist2);
-            if (u.isBlack() || !vplVisible(v, sp, host)) continue;
+            if (u.isBlack() || vplTransmittance(v, sp, host).isBlack()) continue;
             for (int k = 0; k < 3; ++k) s[k] += u[k];
         }
         out[i] = {s[0], s[1], s[2]};

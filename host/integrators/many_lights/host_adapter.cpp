@@ -249,8 +249,12 @@ Ray HostAdapter::shadowRay(const ShadingPoint& sp, const Point3& q) const {
     return r;
 }
 
-bool HostAdapter::visible(const ShadingPoint& sp, const Point3& q) const {
-    return unoccluded(shadowRay(sp, q), 1 - 1e-4f);
+namespace {
+RGB opaqueTransmittance(bool unoccluded) { return RGB(unoccluded ? 1.f : 0.f); }
+}  // namespace
+
+RGB HostAdapter::transmittance(const ShadingPoint& sp, const Point3& q) const {
+    return opaqueTransmittance(unoccluded(shadowRay(sp, q), 1 - 1e-4f));
 }
 
 bool HostAdapter::unoccludedOrBlocker(const Ray& ray, float tMax, OccluderTriangle* blocker, bool* found) const {
@@ -271,14 +275,14 @@ bool HostAdapter::unoccludedOrBlocker(const Ray& ray, float tMax, OccluderTriang
     return false;
 }
 
-bool HostAdapter::visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
-                                   bool* found) const {
-    return unoccludedOrBlocker(shadowRay(sp, q), 1 - 1e-4f, blocker, found);
+RGB HostAdapter::transmittanceOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
+                                        bool* found) const {
+    return opaqueTransmittance(unoccludedOrBlocker(shadowRay(sp, q), 1 - 1e-4f, blocker, found));
 }
 
-bool HostAdapter::visibleTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
-                                         bool* found) const {
-    return unoccludedOrBlocker(shadowRayToward(sp, w), kInfinity, blocker, found);
+RGB HostAdapter::transmittanceTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
+                                              bool* found) const {
+    return opaqueTransmittance(unoccludedOrBlocker(shadowRayToward(sp, w), kInfinity, blocker, found));
 }
 
 Ray HostAdapter::shadowRayToward(const ShadingPoint& sp, const Vec3& w) const {
@@ -289,8 +293,8 @@ Ray HostAdapter::shadowRayToward(const ShadingPoint& sp, const Vec3& w) const {
     return r;
 }
 
-bool HostAdapter::visibleToward(const ShadingPoint& sp, const Vec3& w) const {
-    return unoccluded(shadowRayToward(sp, w), kInfinity);
+RGB HostAdapter::transmittanceToward(const ShadingPoint& sp, const Vec3& w) const {
+    return opaqueTransmittance(unoccluded(shadowRayToward(sp, w), kInfinity));
 }
 
 }  // namespace lc

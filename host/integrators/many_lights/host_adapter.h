@@ -26,12 +26,13 @@ class HostAdapter : public ManyLightHost {
     RGB albedo(const ShadingPoint& sp) const override;
     std::optional<std::pair<Vec3, RGB>> sampleScatter(const ShadingPoint& sp, float uc, Point2 u) const override;
 
-    bool visible(const ShadingPoint& sp, const Point3& q) const override;
-    bool visibleToward(const ShadingPoint& sp, const Vec3& w) const override;
-    bool visibleOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
-                          bool* found) const override;
-    bool visibleTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
-                                bool* found) const override;
+    // 0 or 1: media do not attenuate the many-light integrators' rays yet (their interfaces do not block).
+    RGB transmittance(const ShadingPoint& sp, const Point3& q) const override;
+    RGB transmittanceToward(const ShadingPoint& sp, const Vec3& w) const override;
+    RGB transmittanceOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
+                               bool* found) const override;
+    RGB transmittanceTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,
+                                     bool* found) const override;
 
   private:
     struct Emitter {

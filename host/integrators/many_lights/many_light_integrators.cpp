@@ -107,7 +107,8 @@ class VPLIntegrator final : public VPLIntegratorBase {
             RGB u = vplUnshadowed(v, sp, vpls_.minDist2);
             if (u.isBlack()) continue;  // zero without a ray (behind the surface or the light)
             c.shadowRays++;
-            if (vplVisible(v, sp, host_)) L += u;
+            RGB t = vplTransmittance(v, sp, host_);
+            if (!t.isBlack()) L += u * t;
         }
         return L;
     }
