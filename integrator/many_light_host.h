@@ -7,7 +7,9 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
+#include "base/memory.h"
 #include "base/rgb.h"
 #include "base/vecmath.h"
 #include "bounds/material_bounds.h"
@@ -42,6 +44,34 @@ struct ShadingPoint {
     float time = 0;
     const SurfaceResponse* surface = nullptr;
     bool inMedium() const { return ng.x == 0 && ng.y == 0 && ng.z == 0; }
+};
+
+// A gather point as a host hands it over: where and how it scatters, and the strength it carries (the throughput
+// of the delta bounces that led to it).
+struct GatherPoint {
+    ShadingPoint sp;
+    RGB strength{1.f};
+};
+
+// Gather points and the storage their surface responses live in. A host makes each point's response (and what
+// the response refers to, such as its BSDF) in `arena`, so it stays valid until clear(): the integrators keep
+// one buffer per camera sample, per pixel or per image, as long as their method needs the points.
+class GatherBuffer {
+  public:
+    GatherBuffer() : arena(16 * 1024) {}
+    std::vector<GatherPoint> points;
+    ScratchBuffer arena;  // what is made here is never destroyed: trivially destructible, or not needing it
+    void clear() {
+        points.clear();
+        arena.reset();
+    }
+};
+
+// A ray leaving the camera (unit direction, render space).
+struct CameraRay {
+    Point3 o;
+    Vec3 d;
+    float time = 0;
 };
 
 // An emitter as the VPL generator sees it.
@@ -86,16 +116,21 @@ class ManyLightHost {
     // Radius of a sphere enclosing the scene (for directional lights' shadow rays and VPL placement).
     virtual float sceneRadius() const = 0;
 
+    // --- Camera ---
+    // The ray through the point u in [0,1]^2 of the pixels being rendered (x to the right, y down), through the
+    // lens centre at the shutter's opening: for pre-passes over the image (lightcuts' minerror floor).
+    virtual CameraRay cameraRay(Point2 u) const = 0;
+
     // --- Paths ---
     // Follows the ray from o along unit d through delta lobes and media interfaces to non-delta surfaces.
     // `originNormal` is the surface normal at o when o lies on a surface (zero otherwise), for offsetting
-    // the origin. Fills up to maxPoints shading points with their path weights and returns how many: the
+    // the origin. Appends up to maxPoints gather points to *out, each with its path weight as strength: the
     // first non-delta hit, plus, where that surface also has delta lobes (e.g. a smooth coat), the hits the
-    // sampled delta lobe leads to (an unbiased one-sample estimate of the delta part). *emitted gets the
-    // radiance of emitters the path sees directly (area lights, environment), times the path weight.
-    // The SurfaceResponses stay valid until the next findShadingPoints call on the same thread.
-    virtual int findShadingPoints(Point3 o, Vec3 d, Normal3 originNormal, float time, uint64_t pathSeed,
-                                  ShadingPoint* points, RGB* weights, int maxPoints, RGB* emitted) const = 0;
+    // sampled delta lobe leads to (an unbiased one-sample estimate of the delta part). Their responses are made
+    // in out->arena. Returns the radiance of emitters the path sees directly (area lights, environment), times
+    // the path weight.
+    virtual RGB findGatherPoints(Point3 o, Vec3 d, Normal3 originNormal, float time, uint64_t pathSeed,
+                                 int maxPoints, GatherBuffer* out) const = 0;
     // Directional albedo of sp's surface for light arriving from sp.wo: the reflectance an indirect VPL left
     // there carries (exact for Lambertian surfaces).
     virtual RGB albedo(const ShadingPoint& sp) const = 0;

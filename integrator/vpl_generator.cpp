@@ -137,6 +137,7 @@ void addIndirectVPLs(const ManyLightHost& host, size_t budget, const VPLSettings
     Distribution1D pick(power);
     if (pick.integral() == 0) return;
     std::vector<VPL> vpls;
+    GatherBuffer hit;  // the current vertex of the light path
     size_t paths = 0;
     // Enough paths to fill the budget; a cap guards against scenes where light never reaches a surface.
     const size_t maxPaths = budget * 64;
@@ -156,12 +157,11 @@ void addIndirectVPLs(const ManyLightHost& host, size_t budget, const VPLSettings
         Normal3 originNormal = er->n;
         for (int depth = 1; depth < s.maxDepth; ++depth) {
             // Light paths take the first non-delta hit only; their own scattering samples every lobe.
-            ShadingPoint sp;
-            RGB throughput, emitted;
-            if (host.findShadingPoints(o, d, originNormal, er->time, hashValues(s.seed, paths, depth), &sp,
-                                       &throughput, 1, &emitted) == 0)
-                break;
-            beta *= throughput;
+            hit.clear();
+            host.findGatherPoints(o, d, originNormal, er->time, hashValues(s.seed, paths, depth), 1, &hit);
+            if (hit.points.empty()) break;
+            const ShadingPoint& sp = hit.points[0].sp;
+            beta *= hit.points[0].strength;
             // A diffuse-equivalent VPL: the surface's albedo toward where the light came from, spread as a
             // cosine lobe (Keller 1997). Exact for Lambertian surfaces.
             RGB albedo = host.albedo(sp);

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "host/core/memory.h"
+#include "base/memory.h"
 #include "host/render/stats.h"
 #include "host/scene/scene.h"
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "host/core/memory.h"
+#include "base/memory.h"
 #include "host/materials/bsdf.h"
 #include "host/materials/normal_map.h"
 #include "host/parser/params.h"

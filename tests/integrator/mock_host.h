@@ -48,9 +48,8 @@ class MockHost : public ManyLightHost {
     std::optional<EmitterPoint> sampleEmitterPoint(size_t, Point2) const override { return std::nullopt; }
     std::optional<EmissionRay> sampleEmissionRay(size_t, Point2, Point2) const override { return std::nullopt; }
     float sceneRadius() const override { return 10; }
-    int findShadingPoints(Point3, Vec3, Normal3, float, uint64_t, ShadingPoint*, RGB*, int, RGB*) const override {
-        return 0;
-    }
+    CameraRay cameraRay(Point2) const override { return {}; }
+    RGB findGatherPoints(Point3, Vec3, Normal3, float, uint64_t, int, GatherBuffer*) const override { return {}; }
     RGB albedo(const ShadingPoint&) const override { return {}; }
     std::optional<std::pair<Vec3, RGB>> sampleScatter(const ShadingPoint&, float, Point2) const override {
         return std::nullopt;

@@ -2,9 +2,9 @@
 
 #include <array>
 
+#include "base/memory.h"
 #include "base/rng.h"
 #include "base/sampling.h"
-#include "host/core/memory.h"
 #include "host/lights/diffuse_area_light.h"
 #include "host/lights/distant_light.h"
 #include "host/lights/point_light.h"
@@ -26,18 +26,6 @@ struct HostSurface final : SurfaceResponse {
     const Frame& frame() const override { return bsdf.frame(); }
     Vec3 woLocal() const override { return wol; }
 };
-
-constexpr int kMaxPointsPerPath = 8;
-
-// Per-thread storage behind the ShadingPoints handed out (valid until the thread's next query).
-struct ThreadSurfaces {
-    ScratchBuffer scratch{16 * 1024};
-    std::array<HostSurface, kMaxPointsPerPath> surfaces;
-};
-ThreadSurfaces& threadSurfaces() {
-    thread_local ThreadSurfaces t;
-    return t;
-}
 
 }  // namespace
 
@@ -141,12 +129,17 @@ std::optional<EmissionRay> HostAdapter::sampleEmissionRay(size_t i, Point2 uPos,
     return r;
 }
 
-int HostAdapter::findShadingPoints(Point3 o, Vec3 d, Normal3 originNormal, float time, uint64_t pathSeed,
-                                   ShadingPoint* points, RGB* weights, int maxPoints, RGB* emitted) const {
-    ThreadSurfaces& ts = threadSurfaces();
-    ts.scratch.reset();
-    *emitted = RGB(0.f);
-    maxPoints = std::min(maxPoints, kMaxPointsPerPath);
+CameraRay HostAdapter::cameraRay(Point2 u) const {
+    const PixelBounds& b = scene_.film->bounds();
+    CameraSample cs;
+    cs.pFilm = Point2(b.x0 + u.x * b.width(), b.y0 + u.y * b.height());
+    Ray r = scene_.camera->generateRay(cs);
+    return {r.o, r.d, r.time};
+}
+
+RGB HostAdapter::findGatherPoints(Point3 o, Vec3 d, Normal3 originNormal, float time, uint64_t pathSeed,
+                                  int maxPoints, GatherBuffer* out) const {
+    RGB emitted(0.f);
     RNG rng(pathSeed);
     Ray ray;
     ray.o = lengthSquared(originNormal) > 0 ? offsetRayOrigin(o, originNormal, d) : o;
@@ -158,38 +151,39 @@ int HostAdapter::findShadingPoints(Point3 o, Vec3 d, Normal3 originNormal, float
     for (int bounce = 0; bounce < 64 && count < maxPoints; ++bounce) {
         SurfaceInteraction si;
         if (!scene_.geometry.intersect(ray, kInfinity, &si)) {
-            for (const Light* l : scene_.infiniteLights) *emitted += beta * l->Le(ray);
+            for (const Light* l : scene_.infiniteLights) emitted += beta * l->Le(ray);
             break;
         }
-        if (si.areaLight) *emitted += beta * si.areaLight->L(si.p, si.ng, si.uv, si.wo);
+        if (si.areaLight) emitted += beta * si.areaLight->L(si.p, si.ng, si.uv, si.wo);
         const Material* material = si.material ? si.material->resolve(si) : nullptr;
-        BSDF bsdf = material ? material->getBSDF(si, ts.scratch) : BSDF();
+        // The BSDF lives in the buffer's arena, so the gather point's response stays valid as long as it does.
+        BSDF bsdf = material ? material->getBSDF(si, out->arena) : BSDF();
         if (!bsdf) {
             ray = si.spawnRay(ray.d);
             continue;
         }
         if (bsdf.isNonSpecular()) {
-            HostSurface& hs = ts.surfaces[size_t(count)];
+            HostSurface& hs = *out->arena.make<HostSurface>();
             hs.bsdf = bsdf;
             hs.ns = bsdf.shadingNormal();  // si.ns, or the normal map's
             hs.wo = si.wo;
             hs.wol = bsdf.toLocal(si.wo);
-            hs.lobeSet = MaterialLobes();
             bsdf.bxdf()->describeLobes(hs.wol, &hs.lobeSet);
             hs.diffuseOnly = material->isDiffuseOnly();
-            ShadingPoint& sp = points[count];
-            sp.p = si.p;
-            sp.ng = si.ng;
-            sp.ns = bsdf.shadingNormal();
-            sp.wo = si.wo;
-            sp.time = si.time;
-            sp.surface = &hs;
-            weights[count] = beta;
+            GatherPoint g;
+            g.sp.p = si.p;
+            g.sp.ng = si.ng;
+            g.sp.ns = bsdf.shadingNormal();
+            g.sp.wo = si.wo;
+            g.sp.time = si.time;
+            g.sp.surface = &hs;
+            g.strength = beta;
+            out->points.push_back(g);
             ++count;
             if (!(bsdf.flags() & kBxDFSpecular)) break;
         }
         // Follow the delta part: sample the BSDF; only a specular sample continues (its weight includes the
-        // probability of picking that lobe), a non-delta sample was accounted for by the shading point above.
+        // probability of picking that lobe), a non-delta sample was accounted for by the gather point above.
         // Named draws: a call's arguments are evaluated in an unspecified order (gcc and clang differ).
         Point2 uDir{rng.uniform(), rng.uniform()};
         float uLobe = rng.uniform();
@@ -199,7 +193,7 @@ int HostAdapter::findShadingPoints(Point3 o, Vec3 d, Normal3 originNormal, float
         if (beta.isBlack() || !beta.isFinite()) break;
         ray = si.spawnRay(bs->wi);
     }
-    return count;
+    return emitted;
 }
 
 RGB HostAdapter::albedo(const ShadingPoint& sp) const {

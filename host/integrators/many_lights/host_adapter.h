@@ -21,8 +21,9 @@ class HostAdapter : public ManyLightHost {
     std::optional<EmissionRay> sampleEmissionRay(size_t i, Point2 uPos, Point2 uDir) const override;
     float sceneRadius() const override { return sceneRadius_; }
 
-    int findShadingPoints(Point3 o, Vec3 d, Normal3 originNormal, float time, uint64_t pathSeed,
-                          ShadingPoint* points, RGB* weights, int maxPoints, RGB* emitted) const override;
+    CameraRay cameraRay(Point2 u) const override;
+    RGB findGatherPoints(Point3 o, Vec3 d, Normal3 originNormal, float time, uint64_t pathSeed, int maxPoints,
+                         GatherBuffer* out) const override;
     RGB albedo(const ShadingPoint& sp) const override;
     std::optional<std::pair<Vec3, RGB>> sampleScatter(const ShadingPoint& sp, float uc, Point2 u) const override;
 

@@ -1,4 +1,5 @@
-// Per-thread bump allocator for short-lived objects (BSDFs at a hit); reset once per camera sample.
+// Bump allocator for short-lived objects (BSDFs at a hit, the surface responses of gather points): reset when
+// what was made in it is no longer needed.
 #pragma once
 
 #include <cstddef>

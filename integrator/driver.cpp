@@ -1,0 +1,205 @@
+#include "integrator/driver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "base/rng.h"
+
+namespace lc {
+
+namespace {
+
+// Gather points per camera ray: the first non-delta hit and those its delta lobes lead to.
+constexpr int kMaxPointsPerRay = 8;
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+ManyLightIntegrator::~ManyLightIntegrator() = default;
+
+const std::vector<AovDefinition>& ManyLightIntegrator::aovs() const {
+    static const std::vector<AovDefinition> none;
+    return none;
+}
+
+void ManyLightIntegrator::preprocess(const ManyLightHost& host, int threads) {
+    auto t0 = std::chrono::steady_clock::now();
+    vpls_ = generateVPLs(host, vplSettings_);
+    vplSeconds_ = secondsSince(t0);
+    counters_.assign(size_t(std::max(1, threads)), Counters());
+    preprocessMethod(host);
+}
+
+RGB ManyLightIntegrator::li(const ManyLightHost& host, const CameraRay& ray, uint64_t pathSeed, int thread,
+                            AovSink* aovs) const {
+    thread_local GatherBuffer buffer;  // one camera sample's gather points, reused by the thread
+    buffer.clear();
+    RGB L = host.findGatherPoints(ray.o, ray.d, Normal3(0, 0, 0), ray.time, pathSeed, kMaxPointsPerRay, &buffer);
+    Counters& c = counters_[size_t(thread)];
+    c.samples++;
+    for (const GatherPoint& g : buffer.points) L += g.strength * shade(host, g.sp, c, aovs);
+    return L;
+}
+
+ManyLightIntegrator::Counters ManyLightIntegrator::totals() const {
+    Counters t;
+    for (const Counters& c : counters_) {
+        t.samples += c.samples;
+        t.shadingPoints += c.shadingPoints;
+        t.shadowRays += c.shadowRays;
+        t.shadowRaysSkipped += c.shadowRaysSkipped;
+        t.nodesVisited += c.nodesVisited;
+        t.clustersCulled += c.clustersCulled;
+        t.patchProofs += c.patchProofs;
+        t.cutSizeSum += c.cutSizeSum;
+        for (size_t i = 0; i < t.cutHistogram.size(); ++i) t.cutHistogram[i] += c.cutHistogram[i];
+    }
+    return t;
+}
+
+void ManyLightIntegrator::reportStats(StatsSink& out) const {
+    out.number("vpl_count", double(vpls_.lights.size()));
+    out.number("vpl_direct_count", double(vpls_.directCount));
+    out.number("vpl_indirect_count", double(vpls_.indirectCount));
+    out.number("vpl_generation_seconds", vplSeconds_);
+    out.number("vpl_min_distance", std::sqrt(vpls_.minDist2));
+    Counters total = totals();
+    out.number("shading_points", double(total.shadingPoints));
+    out.number("shadow_rays", double(total.shadowRays));
+    out.number("shadow_rays_per_shading_point",
+               total.shadingPoints ? double(total.shadowRays) / double(total.shadingPoints) : 0.0);
+    reportMethod(out, total);
+}
+
+namespace {
+
+class VPLIntegrator final : public ManyLightIntegrator {
+  public:
+    explicit VPLIntegrator(const VPLSettings& vs) : ManyLightIntegrator(vs) {}
+    std::string name() const override { return "vpl"; }
+    std::string settingsText() const override { return lc::settingsText(vplSettings_); }
+
+  private:
+    RGB shade(const ManyLightHost& host, const ShadingPoint& sp, Counters& c, AovSink*) const override {
+        c.shadingPoints++;
+        RGB L(0.f);
+        for (const VPL& v : vpls_.lights) {
+            RGB u = vplUnshadowed(v, sp, vpls_.minDist2);
+            if (u.isBlack()) continue;  // zero without a ray (behind the surface or the light)
+            c.shadowRays++;
+            RGB t = vplTransmittance(v, sp, host);
+            if (!t.isBlack()) L += u * t;
+        }
+        return L;
+    }
+};
+
+class LightcutsIntegrator final : public ManyLightIntegrator {
+  public:
+    LightcutsIntegrator(const VPLSettings& vs, const LightcutSettings& ls)
+        : ManyLightIntegrator(vs), settings_(ls) {}
+    std::string name() const override { return "lightcuts"; }
+    std::string settingsText() const override {
+        return lc::settingsText(vplSettings_) + " " + lc::settingsText(settings_);
+    }
+    const std::vector<AovDefinition>& aovs() const override {
+        static const std::vector<AovDefinition> aovs = {
+            {"lightcuts.cutsize", "nodes in the final cut, averaged over the pixel's samples"},
+            {"lightcuts.shadowrays", "shadow rays cast"},
+            {"lightcuts.errorbound", "sum of the final cut's error bounds (luminance): an upper bound of the "
+                                     "cut's error against the brute-force sum"}};
+        return aovs;
+    }
+    enum Aov { kCutSize, kShadowRays, kErrorBound };
+
+  private:
+    void preprocessMethod(const ManyLightHost& host) override {
+        forest_ = LightForest::build(vpls_, settings_.builder, settings_.treeSeedOr(vplSettings_.seed),
+                                     settings_.representatives);
+        // The absolute floor: minerror times the mean radiance of a coarse pass over the image (without a
+        // floor), so that dark and shadowed points stop refining at an error nobody can see.
+        evaluator_ = std::make_unique<LightcutEvaluator>(vpls_, forest_, host, settings_, 0.f);
+        absoluteFloor_ = settings_.minError * meanRadianceEstimate(host);
+        evaluator_ = std::make_unique<LightcutEvaluator>(vpls_, forest_, host, settings_, absoluteFloor_);
+    }
+
+    // The mean radiance over a 16x16 grid of camera rays through the pixel centres of the grid's cells.
+    float meanRadianceEstimate(const ManyLightHost& host) const {
+        double sum = 0;
+        int count = 0;
+        const int grid = 16;
+        GatherBuffer buffer;
+        for (int j = 0; j < grid; ++j)
+            for (int i = 0; i < grid; ++i) {
+                CameraRay r = host.cameraRay(Point2((i + 0.5f) / grid, (j + 0.5f) / grid));
+                buffer.clear();
+                host.findGatherPoints(r.o, r.d, Normal3(0, 0, 0), r.time, hashValues(i, j, 77), kMaxPointsPerRay,
+                                      &buffer);
+                for (const GatherPoint& g : buffer.points) {
+                    CutStats st;
+                    sum += (g.strength * evaluator_->evaluate(g.sp, &st)).luminance();
+                }
+                ++count;
+            }
+        return count ? float(sum / count) : 0.f;
+    }
+
+    RGB shade(const ManyLightHost&, const ShadingPoint& sp, Counters& c, AovSink* aovs) const override {
+        CutStats st;
+        RGB L = evaluator_->evaluate(sp, &st);
+        c.shadingPoints++;
+        c.shadowRays += st.shadowRays;
+        c.shadowRaysSkipped += st.shadowRaysSkipped;
+        c.nodesVisited += st.nodesVisited;
+        c.clustersCulled += st.clustersCulled;
+        c.patchProofs += st.patchProofs;
+        c.cutSizeSum += st.cutSize;
+        int bin = 0;
+        while (bin + 1 < int(c.cutHistogram.size()) && (1 << (bin + 1)) <= st.cutSize) ++bin;
+        c.cutHistogram[size_t(bin)]++;
+        if (aovs) {
+            aovs->add(kCutSize, float(st.cutSize));
+            aovs->add(kShadowRays, float(st.shadowRays));
+            aovs->add(kErrorBound, st.errorBound);
+        }
+        return L;
+    }
+
+    void reportMethod(StatsSink& out, const Counters& t) const override {
+        double n = double(std::max(1LL, t.shadingPoints));
+        out.number("mean_cut_size", double(t.cutSizeSum) / n);
+        out.number("nodes_visited", double(t.nodesVisited));
+        out.number("shadow_rays_skipped", double(t.shadowRaysSkipped));
+        out.number("clusters_culled_by_blockers", double(t.clustersCulled));
+        out.number("occluder_patch_proofs", double(t.patchProofs));
+        out.number("nodes_visited_per_shading_point", double(t.nodesVisited) / n);
+        out.array("cut_size_histogram_pow2", std::vector<double>(t.cutHistogram.begin(), t.cutHistogram.end()));
+        out.number("tree_build_seconds", forest_.buildSeconds);
+        out.number("tree_memory_bytes", double(forest_.memoryBytes()));
+        out.number("tree_bytes_per_light",
+                   vpls_.lights.empty() ? 0.0 : double(forest_.memoryBytes()) / double(vpls_.lights.size()));
+        out.number("absolute_error_floor", absoluteFloor_);
+    }
+
+    LightcutSettings settings_;
+    LightForest forest_;
+    std::unique_ptr<LightcutEvaluator> evaluator_;
+    float absoluteFloor_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<ManyLightIntegrator> makeVPLIntegrator(const VPLSettings& vplSettings) {
+    return std::make_unique<VPLIntegrator>(vplSettings);
+}
+
+std::unique_ptr<ManyLightIntegrator> makeLightcutsIntegrator(const VPLSettings& vplSettings,
+                                                             const LightcutSettings& settings) {
+    return std::make_unique<LightcutsIntegrator>(vplSettings, settings);
+}
+
+}  // namespace lc
