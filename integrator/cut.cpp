@@ -94,8 +94,8 @@ struct CutScratch {
 
 class Cut {
   public:
-    Cut(const VPLSet& vpls, const LightForest& forest, const ManyLightHost& host, const LightcutSettings& settings,
-        float absoluteFloor, const ShadingPoint& sp, CutScratch& scratch);
+    Cut(const VPLSet& vpls, const LightForest& forest, const ManyLightHost& host,
+        const LightcutSettings& settings, float absoluteFloor, const ShadingPoint& sp, CutScratch& scratch);
     // The roots of the non-empty trees enter the cut.
     void seed();
     // Refines the node of largest key until every key is within the threshold or the cut reaches maxcutsize.
@@ -142,8 +142,8 @@ float boundShare(float bound, float nodeLum, const RGB& intensity) {
     return nodeLum > 0 ? bound * std::min(1.f, lum / nodeLum) : bound;
 }
 
-Cut::Cut(const VPLSet& vpls, const LightForest& forest, const ManyLightHost& host, const LightcutSettings& settings,
-         float absoluteFloor, const ShadingPoint& sp, CutScratch& scratch)
+Cut::Cut(const VPLSet& vpls, const LightForest& forest, const ManyLightHost& host,
+         const LightcutSettings& settings, float absoluteFloor, const ShadingPoint& sp, CutScratch& scratch)
     : vpls_(vpls), forest_(forest), host_(host), settings_(settings), absoluteFloor_(absoluteFloor), sp_(sp),
       s_(scratch) {
     s_.nodes.clear();

@@ -49,7 +49,8 @@ struct LightcutSettings {
                  Choices<RepresentativeChoice>{{"central", RepresentativeChoice::Central},
                                                {"random", RepresentativeChoice::Random}},
                  "central: each node keeps the child representative nearer its luminance-weighted mean "
-                 "(deterministic); random: drawn in proportion to luminance (the paper's; unbiased over tree builds)");
+                 "(deterministic); random: drawn in proportion to luminance (the paper's; unbiased over tree "
+                 "builds)");
         v.optionalInteger("treeseed", s.treeSeed, "vplseed",
                           "seed of the random representatives' draw (the VPLs stay those of vplseed)");
         v.real("adaptiveshadow", s.adaptiveShadow,

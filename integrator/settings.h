@@ -8,10 +8,11 @@
 //   visitor.choice(name, field, options, meaning)   enum field, options {{"text", value}, ...}
 //   visitor.optionalInteger(name, field, absent, meaning)  std::optional<int>; `absent` says what no value means
 // The field's initial value is the parameter's default: it is written nowhere else. A host fills the struct from
-// its own parameter store with a visitor of its own (the bundled host: host/integrators/many_lights/
-// settings_reader.h); parameterTable() gives the rows docs/lightcuts.md must show (a test compares them), and
-// settingsText() the settings as "name value" text for logs and image metadata. `validate()` checks the values
-// and names the parameter at fault, so the host can report the error where that parameter stands.
+// its own parameter store with a visitor of its own (the bundled host: SettingsReader in
+// host/integrators/many_lights/host_adapter.h); parameterTable() gives the rows docs/lightcuts.md must show (a
+// test compares them), and settingsText() the settings as "name value" text for logs and image metadata.
+// `validate()` checks the values and names the parameter at fault, so the host can report the error where that
+// parameter stands.
 #pragma once
 
 #include <cstdint>

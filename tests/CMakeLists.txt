@@ -22,6 +22,7 @@ add_subdirectory(integrator)
 add_subdirectory(bounds)
 add_subdirectory(stress)
 add_subdirectory(media)
+add_subdirectory(port)
 
 # The layers include only downward (tests/layers/check_layers.cmake).
 add_test(NAME Layers.IncludesPointDown

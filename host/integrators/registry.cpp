@@ -1,5 +1,5 @@
 #include "host/integrators/integrator.h"
-#include "host/integrators/many_lights/many_light_integrators.h"
+#include "host/integrators/many_lights/host_adapter.h"
 #include "host/integrators/path/path.h"
 #include "host/integrators/volpath/volpath.h"
 

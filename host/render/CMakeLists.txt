@@ -12,7 +12,6 @@ add_library(lc_render STATIC
   ../integrators/path/diffuse_fast_path.cpp
   ../integrators/many_lights/host_adapter.cpp
   ../integrators/many_lights/occluder_patches.cpp
-  ../integrators/many_lights/many_light_integrators.cpp
   progress.cpp
   render_loop.cpp
   render_job.cpp

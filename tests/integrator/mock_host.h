@@ -30,7 +30,9 @@ struct IsotropicMedium final : SurfaceResponse {
     RGB albedo;
     Vec3 wo;
     MaterialLobes lobeSet;
-    IsotropicMedium(const RGB& a, const Vec3& w) : albedo(a), wo(w) { lobeSet.otherMax = a.maxComponent() / (4 * kPi); }
+    IsotropicMedium(const RGB& a, const Vec3& w) : albedo(a), wo(w) {
+        lobeSet.otherMax = a.maxComponent() / (4 * kPi);
+    }
     RGB fCos(const Vec3&) const override { return albedo / (4 * kPi); }
     const MaterialLobes& lobes() const override { return lobeSet; }
     const Frame& frame() const override { return f; }

@@ -1,9 +1,9 @@
-// The bundled host's reading of the many-light settings (host/integrators/many_lights/settings_reader.h):
-// defaults, every parameter read, and errors at the parameter's location.
+// The bundled host's reading of the many-light settings (SettingsReader in
+// host/integrators/many_lights/host_adapter.h): defaults, every parameter read, errors at the parameter's line.
 #include <gtest/gtest.h>
 
 #include "host/core/error.h"
-#include "host/integrators/many_lights/settings_reader.h"
+#include "host/integrators/many_lights/host_adapter.h"
 #include "integrator/lightcut.h"
 #include "integrator/vpl_generator.h"
 
@@ -125,9 +125,9 @@ TEST(VPLSettings, DefaultsAndEveryParameter) {
     EXPECT_EQ(d.maxDepth, 5);
     EXPECT_EQ(d.minDistance, 0.01f);
     EXPECT_EQ(d.seed, 0);
-    VPLSettings s = readSettings<VPLSettings>(ParameterDictionary(
-        {intParam("vpls", 500, 3), intParam("maxdepth", 1, 4), floatParam("mindist", 0.f, 5), intParam("vplseed", 7, 6)},
-        kLoc));
+    ParsedParameterVector params = {intParam("vpls", 500, 3), intParam("maxdepth", 1, 4),
+                                     floatParam("mindist", 0.f, 5), intParam("vplseed", 7, 6)};
+    VPLSettings s = readSettings<VPLSettings>(ParameterDictionary(params, kLoc));
     EXPECT_EQ(settingsText(s), "vpls 500 maxdepth 1 mindist 0 vplseed 7");
 }
 

@@ -1,13 +1,19 @@
-// The bundled host's implementation of the many-light integrators' interface (integrator/many_light_host.h):
-// the one file a port of the lightcuts module to another renderer rewrites.
+// The bundled host's adapter of the many-light module (integrator/): HostAdapter implements the module's host
+// interface (integrator/many_light_host.h) on a Scene, SettingsReader fills the module's settings from the scene's
+// tracked parameters, and createVPLIntegrator / createLightcutsIntegrator put the module's integrators into the
+// host's camera-sample loop. docs/porting.md says what a port to another renderer writes in their place.
 #pragma once
 
 #include <vector>
 
+#include "host/core/error.h"
+#include "host/integrators/integrator.h"
 #include "host/integrators/many_lights/occluder_patches.h"
+#include "host/parser/params.h"
 #include "host/scene/scene.h"
 #include "host/shapes/triangle_mesh.h"
 #include "integrator/many_light_host.h"
+#include "integrator/settings.h"
 
 namespace lc {
 
@@ -59,5 +65,51 @@ class HostAdapter : public ManyLightHost {
     static constexpr int kPatchRings = 3;
     std::vector<OccluderPatches> patches_;
 };
+
+// SettingsReader fills a settings struct of the many-light module (integrator/settings.h) from the scene's
+// tracked parameter dictionary: each parameter the struct describes is looked up with the struct's own value as
+// the default (so every lookup marks the parameter used, and checkUnused() still reports the rest), and a value
+// the module refuses is an error at the line of the parameter that holds it.
+class SettingsReader {
+  public:
+    explicit SettingsReader(const ParameterDictionary& params) : params_(params) {}
+
+    void integer(const char* name, int& field, const char*) { field = params_.getOneInt(name, field); }
+    void real(const char* name, float& field, const char*) { field = params_.getOneFloat(name, field); }
+    void boolean(const char* name, bool& field, const char*) { field = params_.getOneBool(name, field); }
+    template <class Enum>
+    void choice(const char* name, Enum& field, const Choices<Enum>& options, const char*) {
+        std::string text = params_.getOneString(name, valueText(field, options));
+        for (const Choice<Enum>& c : options)
+            if (text == c.text) {
+                field = c.value;
+                return;
+            }
+        errorAt(params_.locationOf(name),
+                "unknown \"" + std::string(name) + "\" \"" + text + "\" (" + choiceList(options) + ")");
+    }
+    void optionalInteger(const char* name, std::optional<int>& field, const char*, const char*) {
+        if (params_.has(name)) field = params_.getOneInt(name, 0);
+    }
+
+  private:
+    const ParameterDictionary& params_;
+};
+
+// The settings of type S that the parameters give (defaults where absent); errors name the parameter's line.
+template <class S>
+S readSettings(const ParameterDictionary& params) {
+    S s;
+    SettingsReader reader(params);
+    S::describe(s, reader);
+    if (std::optional<SettingError> e = s.validate()) errorAt(params.locationOf(e->parameter), e->message);
+    return s;
+}
+
+
+// Integrators "vpl" (brute force over every VPL: the reference lightcuts approximates) and "lightcuts"
+// (Walter et al. 2005) for the host's registry (integrators/registry.cpp). Parameters: docs/lightcuts.md.
+std::unique_ptr<Integrator> createVPLIntegrator(const ParameterDictionary& params, const Scene& scene);
+std::unique_ptr<Integrator> createLightcutsIntegrator(const ParameterDictionary& params, const Scene& scene);
 
 }  // namespace lc
