@@ -15,7 +15,7 @@
 namespace lc {
 
 // Upper bound of the float rounding error of the cosines below (absolute; the scaled inputs keep every
-// product and square within a few ulps of its exact value: see maxCosineFast).
+// product and square within a few ulps of its exact value: see CosineBox).
 constexpr float kFastCosineSlack = 1e-5f;
 
 // The vectors p - y for y in lightBox, padded outward by the rounding of the float subtraction (half an ulp
@@ -161,8 +161,6 @@ class CosineBox {
     F4 invLenLo_, invLenHi_;   // 1 / |corner| for corners 0-3 and 4-7
     F4 w2_[3];                 // squared distance from the origin of the lines of the edges along each axis
 };
-
-inline float maxCosineFast(const Bounds3& v, const Vec3& unitAxis) { return CosineBox(v).maxCos(unitAxis); }
 
 // cosineBoundCone of geometric_bounds.h from CosineBox::maxCos: max(0, cos(theta_min - beta)), 1 when the
 // cone reaches the box's directions. Monotone in the cosine, so the slack carries through.

@@ -49,8 +49,7 @@ float cosineBoundCone(const Bounds3& vectors, const DirectionCone& cone);
 float omniBound(const Bounds3& vectors, float minDist2);
 // Oriented (cosine-emitting) lights with normals in `normals`: G = max(0, cos phi) / d^2.
 float orientedBound(const Bounds3& vectors, const DirectionCone& normals, float minDist2);
-// Directional lights: G = 1 (the direction set enters through the material bound).
-inline float directionalBound() { return 1.f; }
+// Directional lights have G = 1: their direction set enters through the material bound.
 
 // A cone containing the directions from p toward every point of lightBox, v / |v| for v = y - p
 // (the whole sphere when p is inside or on the box).

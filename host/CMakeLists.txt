@@ -1,7 +1,7 @@
 # The bundled pbrt-v4-compatible host renderer, one static library per area so each builds and tests alone.
 # Dependencies point one way: core <- parser <- image <- materials/geometry/lights <- render.
 
-add_library(lc_core STATIC core/error.cpp core/transform.cpp)
+add_library(lc_core STATIC core/error.cpp core/stats.cpp core/transform.cpp)
 target_link_libraries(lc_core PUBLIC lc_base Threads::Threads)
 lc_layer_include(lc_core host)
 

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "host/accel/scene_geometry.h"  // AnimatedTransform
+#include "host/core/interaction.h"
 #include "host/core/transform.h"
 #include "host/parser/params.h"
-#include "host/scene/interaction.h"
 
 namespace lc {
 

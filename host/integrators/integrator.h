@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "base/memory.h"
-#include "host/render/stats.h"
+#include "host/core/stats.h"
 #include "host/scene/scene.h"
 
 namespace lc {

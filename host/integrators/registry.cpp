@@ -1,7 +1,6 @@
 #include "host/integrators/integrator.h"
 #include "host/integrators/many_lights/host_adapter.h"
 #include "host/integrators/path/path.h"
-#include "host/integrators/volpath/volpath.h"
 
 namespace lc {
 

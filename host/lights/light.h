@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "base/rgb.h"
+#include "host/core/interaction.h"
 #include "host/core/transform.h"
 #include "host/parser/params.h"
-#include "host/scene/interaction.h"
 #include "host/textures/texture.h"
 
 namespace lc {

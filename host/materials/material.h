@@ -6,10 +6,10 @@
 #include <string>
 
 #include "base/memory.h"
+#include "host/core/interaction.h"
 #include "host/materials/bsdf.h"
 #include "host/materials/normal_map.h"
 #include "host/parser/params.h"
-#include "host/scene/interaction.h"
 #include "host/textures/texture.h"
 
 namespace lc {

@@ -8,9 +8,9 @@
 
 #include "base/rgb.h"
 #include "base/rng.h"
+#include "host/core/interaction.h"
 #include "host/core/transform.h"
 #include "host/parser/params.h"
-#include "host/scene/interaction.h"
 
 namespace lc {
 

@@ -14,6 +14,5 @@ add_library(lc_render STATIC
   ../integrators/many_lights/occluder_patches.cpp
   progress.cpp
   render_loop.cpp
-  render_job.cpp
-  stats.cpp)
+  render_job.cpp)
 target_link_libraries(lc_render PUBLIC lc_materials lc_geometry lc_lights lc_image lc_integrator)

@@ -8,9 +8,9 @@
 #include <map>
 #include <thread>
 
+#include "host/core/interaction.h"
 #include "host/integrators/integrator.h"
 #include "host/render/progress.h"
-#include "host/scene/interaction.h"
 
 namespace lc {
 

@@ -5,8 +5,8 @@
 #include <atomic>
 #include <string>
 
+#include "host/core/stats.h"
 #include "host/image/image_io.h"
-#include "host/render/stats.h"
 #include "host/scene/scene_loader.h"
 
 namespace lc {

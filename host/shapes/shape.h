@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "host/core/interaction.h"
 #include "host/core/transform.h"
 #include "host/parser/params.h"
-#include "host/scene/interaction.h"
 
 namespace lc {
 

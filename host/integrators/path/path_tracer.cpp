@@ -4,7 +4,6 @@
 #include <typeinfo>
 
 #include "host/integrators/path/path.h"
-#include "host/integrators/volpath/volpath.h"
 #include "host/samplers/sampler.h"
 
 namespace lc {

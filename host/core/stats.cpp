@@ -1,4 +1,4 @@
-#include "host/render/stats.h"
+#include "host/core/stats.h"
 
 #include <cmath>
 #include <cstdio>
