@@ -4,6 +4,10 @@
 #include <chrono>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "base/rng.h"
 
 namespace lc {
@@ -30,7 +34,9 @@ void ManyLightIntegrator::preprocess(const ManyLightHost& host, int threads) {
     auto t0 = std::chrono::steady_clock::now();
     vpls_ = generateVPLs(host, vplSettings_);
     vplSeconds_ = secondsSince(t0);
-    counters_.assign(size_t(std::max(1, threads)), Counters());
+    // Per-image shading runs on TBB's threads, whose indices may reach its own concurrency.
+    int indices = std::max({1, threads, tbb::this_task_arena::max_concurrency()});
+    counters_.assign(size_t(indices), Counters());
     preprocessMethod(host);
 }
 
@@ -43,6 +49,57 @@ RGB ManyLightIntegrator::li(const ManyLightHost& host, const CameraRay& ray, uin
     c.samples++;
     for (const GatherPoint& g : buffer.points) L += g.strength * shade(host, g.sp, c, aovs);
     return L;
+}
+
+RGB ManyLightIntegrator::gather(const ManyLightHost& host, const CameraRay& ray, uint64_t pathSeed, int32_t pixel,
+                                float weight, GatherBuffer* out) const {
+    size_t first = out->points.size();
+    RGB emitted =
+        host.findGatherPoints(ray.o, ray.d, Normal3(0, 0, 0), ray.time, pathSeed, kMaxPointsPerRay, out);
+    for (size_t i = first; i < out->points.size(); ++i) {
+        out->points[i].strength *= weight;
+        out->points[i].pixel = pixel;
+    }
+    return emitted;
+}
+
+RGB ManyLightIntegrator::shadePixel(const ManyLightHost& host, const GatherBuffer& pixel, int thread,
+                                    AovSink* aovs) const {
+    Counters& c = counters_[size_t(thread)];
+    RGB sum(0.f);
+    for (const GatherPoint& g : pixel.points) sum += g.strength * shade(host, g.sp, c, aovs);
+    return sum;
+}
+
+namespace {
+// One gather point's AOV values, summed into its own slots (no two threads share them).
+struct PointAovs final : AovSink {
+    float* values;
+    explicit PointAovs(float* v) : values(v) {}
+    void add(int channel, float value) override { values[channel] += value; }
+};
+}  // namespace
+
+void ManyLightIntegrator::shadeImage(const ManyLightHost& host, const std::vector<GatherBuffer>& buffers,
+                                     std::vector<RGB>* sums, std::vector<float>* aovSums) const {
+    const size_t nAovs = aovs().size();
+    for (const GatherBuffer& b : buffers) {
+        const size_t n = b.points.size();
+        std::vector<RGB> values(n);
+        std::vector<float> aovValues(n * nAovs, 0.f);
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, n), [&](const tbb::blocked_range<size_t>& r) {
+            Counters& c = counters_[size_t(std::max(0, tbb::this_task_arena::current_thread_index()))];
+            for (size_t i = r.begin(); i < r.end(); ++i) {
+                PointAovs point(aovValues.data() + i * nAovs);
+                values[i] = b.points[i].strength * shade(host, b.points[i].sp, c, &point);
+            }
+        });
+        for (size_t i = 0; i < n; ++i) {
+            size_t p = size_t(b.points[i].pixel);
+            (*sums)[p] += values[i];
+            for (size_t k = 0; k < nAovs; ++k) (*aovSums)[p * nAovs + k] += aovValues[i * nAovs + k];
+        }
+    }
 }
 
 ManyLightIntegrator::Counters ManyLightIntegrator::totals() const {

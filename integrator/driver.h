@@ -3,7 +3,7 @@
 // defaults, per-thread counters, statistics and AOV definitions. A renderer gives it a ManyLightHost (scene
 // queries and camera rays), thread indices and camera samples; it gives back radiance and AOV values.
 //
-// A renderer's loop, per camera sample (docs/porting.md):
+// A renderer's loop, per camera sample (docs/porting.md; per pixel and per image: gather, shadePixel, shadeImage):
 //     integrator->preprocess(host, threads);                  // once
 //     RGB L = integrator->li(host, ray, pathSeed, thread, aovs); // per camera sample, any thread
 //     integrator->reportStats(sink);                           // after the image
@@ -18,10 +18,6 @@
 #include "integrator/vpl_generator.h"
 
 namespace lc {
-
-// What one call shades: the gather points of one camera sample (`vpl`, `lightcuts`), of a whole pixel
-// (multidimensional lightcuts) or of the whole image (matrix row-column sampling).
-enum class GatherScope { Sample, Pixel, Image };
 
 // An image channel besides RGB that a method fills, per camera sample (summed over its gather points).
 struct AovDefinition {
@@ -50,7 +46,8 @@ class ManyLightIntegrator {
     virtual std::string name() const = 0;
     // The settings as "name value" text, for logs and image metadata.
     virtual std::string settingsText() const = 0;
-    virtual GatherScope scope() const { return GatherScope::Sample; }
+    // What one shading call takes (GatherScope in vpl_generator.h): vpl and lightcuts follow "gatherscope".
+    virtual GatherScope scope() const { return vplSettings_.gatherScope; }
     virtual const std::vector<AovDefinition>& aovs() const;
 
     // Before the first sample: VPLs, light trees, pre-passes (which ask the host for camera rays). `threads` is
@@ -59,7 +56,21 @@ class ManyLightIntegrator {
     // Radiance arriving along one camera ray: emitters the path sees directly, plus the method's estimate at
     // every gather point it reaches (the host follows delta bounces), weighted by the points' strengths.
     // pathSeed picks the delta lobes; thread is in [0, threads). Safe to call from several threads at once.
+    // Scope Sample.
     RGB li(const ManyLightHost& host, const CameraRay& ray, uint64_t pathSeed, int thread, AovSink* aovs) const;
+    // Scopes Pixel and Image: the host gathers each camera sample's points into a buffer it keeps (the pixel's or
+    // the image's), with the sample's film weight folded into their strengths, and adds the returned emitted
+    // radiance to its film as that sample's own. pixel: any index the host uses for the pixel.
+    RGB gather(const ManyLightHost& host, const CameraRay& ray, uint64_t pathSeed, int32_t pixel, float weight,
+               GatherBuffer* out) const;
+    // Scope Pixel: sum over one pixel's points of strength x estimate (the film adds it to the pixel's weighted
+    // sum).
+    virtual RGB shadePixel(const ManyLightHost& host, const GatherBuffer& pixel, int thread, AovSink* aovs) const;
+    // Scope Image: the same sum for every pixel of the image at once, (*sums)[p] for the points with pixel p, from
+    // buffers gathered by any number of threads, and the AOVs' sums in (*aovSums)[p * aovs().size() + channel].
+    // Shades in parallel (TBB).
+    virtual void shadeImage(const ManyLightHost& host, const std::vector<GatherBuffer>& buffers,
+                            std::vector<RGB>* sums, std::vector<float>* aovSums) const;
     void reportStats(StatsSink& out) const;
 
     const VPLSet& vpls() const { return vpls_; }

@@ -51,6 +51,7 @@ struct ShadingPoint {
 struct GatherPoint {
     ShadingPoint sp;
     RGB strength{1.f};
+    int32_t pixel = -1;  // which pixel it belongs to, for per-pixel and per-image methods (set by the driver)
 };
 
 // Gather points and the storage their surface responses live in. A host makes each point's response (and what

@@ -12,11 +12,16 @@
 namespace lc {
 
 // The parameters every VPL integrator reads (settings.h; docs/lightcuts.md has the full table).
+// What one shading call of a method takes: the gather points of one camera sample, of a whole pixel, or of the
+// whole image (driver.h).
+enum class GatherScope { Sample, Pixel, Image };
+
 struct VPLSettings {
     int vplCount = 10000;
     int maxDepth = 5;
     float minDistance = 0.01f;  // relative to the scene radius
     int seed = 0;
+    GatherScope gatherScope = GatherScope::Sample;
     template <class Self, class Visitor>
     static void describe(Self& s, Visitor& v) {
         v.integer("vpls", s.vplCount, "total VPL count target (direct + indirect; delta lights take one each)");
@@ -24,6 +29,12 @@ struct VPLSettings {
         v.real("mindist", s.minDistance,
                "clamping: 1/d^2 uses max(d, mindist * scene radius)^2 in every estimate and bound");
         v.integer("vplseed", s.seed, "seed of VPL sampling");
+        v.choice("gatherscope", s.gatherScope,
+                 Choices<GatherScope>{{"sample", GatherScope::Sample},
+                                      {"pixel", GatherScope::Pixel},
+                                      {"image", GatherScope::Image}},
+                 "how the renderer hands over gather points: per camera sample, per pixel or per image (the same "
+                 "image up to float rounding: per pixel and per image shade the gather points mdlc and mrcs use)");
     }
     std::optional<SettingError> validate() const;
 };

@@ -77,6 +77,17 @@ void Film::addSample(int x, int y, RGB L, float weight) {
     p.weight += weight;
 }
 
+void Film::addWeightedSum(int x, int y, RGB sum) {
+    if (!sum.isFinite()) {
+        dropped_.fetch_add(1, std::memory_order_relaxed);
+        return;
+    }
+    Pixel& p = pixels_[index(x, y)];
+    p.rgb[0] += sum.r;
+    p.rgb[1] += sum.g;
+    p.rgb[2] += sum.b;
+}
+
 void Film::addAOV(int x, int y, int channel, float value) {
     aovs_[index(x, y) * aovNames_.size() + size_t(channel)] += value;
 }

@@ -48,6 +48,10 @@ class Film {
     // Adds one sample of pixel (x, y) in raster coordinates. Non-finite radiance is dropped and counted.
     // Each pixel is written by one thread at a time (the render loop owns tiles).
     void addSample(int x, int y, RGB L, float weight);
+    // Adds sum_i weight_i L_i of samples whose weights were already added (by addSample with their other
+    // radiance): what an integrator that shades a whole pixel's samples at once returns. maxcomponentvalue's
+    // per-sample clamp does not apply to it.
+    void addWeightedSum(int x, int y, RGB sum);
     void addAOV(int x, int y, int channel, float value);
 
     // RGB averaged by filter weight, AOVs by sample count; scaled by the imaging ratio.

@@ -44,6 +44,19 @@ struct ThreadState {
     int threadIndex = 0;
 };
 
+// One camera sample of pixel (x, y) with the filter weight it carries (filter importance sampling, pbrt-v4
+// 8.8.1: the offset follows the filter, so each sample touches one pixel only). Starts the sampler's sample s.
+struct FilmSample {
+    Ray ray;
+    float weight;
+};
+FilmSample generateFilmSample(const Camera& camera, const Filter& filter, Sampler& sampler, int x, int y, int s);
+
+// The tiled, multi-threaded pixel loop every image integrator shares (render/render_loop.cpp): 16x16 tiles handed
+// to threads from an atomic counter, each thread with its own sampler clone; fn(x, y, sampler, thread state) is
+// called once per pixel, and returns early when the render is cancelled.
+void forEachPixel(RenderContext& ctx, const std::function<void(int x, int y, Sampler&, ThreadState&)>& fn);
+
 class PixelIntegrator : public Integrator {
   public:
     // Radiance arriving along a camera ray (render space, unit direction). The sampler is positioned after the

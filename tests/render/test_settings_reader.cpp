@@ -128,7 +128,7 @@ TEST(VPLSettings, DefaultsAndEveryParameter) {
     ParsedParameterVector params = {intParam("vpls", 500, 3), intParam("maxdepth", 1, 4),
                                      floatParam("mindist", 0.f, 5), intParam("vplseed", 7, 6)};
     VPLSettings s = readSettings<VPLSettings>(ParameterDictionary(params, kLoc));
-    EXPECT_EQ(settingsText(s), "vpls 500 maxdepth 1 mindist 0 vplseed 7");
+    EXPECT_EQ(settingsText(s), "vpls 500 maxdepth 1 mindist 0 vplseed 7 gatherscope sample");
 }
 
 TEST(VPLSettings, BadValuesFailAtTheirLine) {
@@ -145,4 +145,5 @@ TEST(VPLSettings, BadValuesFailAtTheirLine) {
     EXPECT_EQ(line({intParam("maxdepth", 0, 5)}), 5);
     EXPECT_EQ(line({floatParam("mindist", -1.f, 6)}), 6);
     EXPECT_EQ(line({floatParam("vpls", 1.5f, 7)}), 7);  // the wrong type
+    EXPECT_EQ(line({stringParam("gatherscope", "tile", 8)}), 8);
 }

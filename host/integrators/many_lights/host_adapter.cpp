@@ -336,13 +336,19 @@ class ManyLightPixelIntegrator final : public PixelIntegrator {
         film_ = &ctx.film;
     }
 
+    // Scope Sample: the host's camera-sample loop calls li(). Pixel and Image: the loops below gather the same
+    // camera samples (same rays, same seeds) and shade them a pixel or the image at a time.
+    void render(RenderContext& ctx) override {
+        switch (method_->scope()) {
+            case GatherScope::Sample: return PixelIntegrator::render(ctx);
+            case GatherScope::Pixel: return renderPixels(ctx);
+            case GatherScope::Image: return renderImage(ctx);
+        }
+    }
+
     RGB li(const Ray& ray, Sampler& sampler, ThreadState& ts, int x, int y) const override {
-        // The seed of the delta lobes' choices: one sampler dimension, hashed with the pixel.
-        uint32_t seedBits;
-        float u = sampler.get1D();
-        std::memcpy(&seedBits, &u, sizeof(u));
         FilmAovs aovs(*film_, channels_, x, y);
-        return method_->li(host_, {ray.o, ray.d, ray.time}, hashValues(seedBits, x, y), ts.threadIndex, &aovs);
+        return method_->li(host_, {ray.o, ray.d, ray.time}, pathSeed(sampler, x, y), ts.threadIndex, &aovs);
     }
 
     void reportStats(Stats& st) const override {
@@ -351,6 +357,58 @@ class ManyLightPixelIntegrator final : public PixelIntegrator {
     }
 
   private:
+    // The seed of the delta lobes' choices: one sampler dimension, hashed with the pixel.
+    static uint64_t pathSeed(Sampler& sampler, int x, int y) {
+        uint32_t seedBits;
+        float u = sampler.get1D();
+        std::memcpy(&seedBits, &u, sizeof(u));
+        return hashValues(seedBits, x, y);
+    }
+
+    // Every camera sample of pixel (x, y) gathered into *out (their emitted light straight to the film).
+    void gatherPixel(RenderContext& ctx, int x, int y, Sampler& sampler, GatherBuffer* out) const {
+        const int spp = ctx.sampler.samplesPerPixel();
+        const PixelBounds& b = ctx.film.bounds();
+        int32_t pixel = int32_t((y - b.y0) * b.width() + (x - b.x0));
+        for (int s = 0; s < spp; ++s) {
+            FilmSample fs = generateFilmSample(*ctx.scene.camera, ctx.film.filter(), sampler, x, y, s);
+            CameraRay ray{fs.ray.o, fs.ray.d, fs.ray.time};
+            RGB emitted = method_->gather(host_, ray, pathSeed(sampler, x, y), pixel, fs.weight, out);
+            ctx.film.addSample(x, y, emitted, fs.weight);
+        }
+    }
+
+    void renderPixels(RenderContext& ctx) {
+        preprocess(ctx);
+        forEachPixel(ctx, [&](int x, int y, Sampler& sampler, ThreadState& ts) {
+            thread_local GatherBuffer buffer;  // one pixel's gather points
+            buffer.clear();
+            gatherPixel(ctx, x, y, sampler, &buffer);
+            FilmAovs aovs(ctx.film, channels_, x, y);
+            ctx.film.addWeightedSum(x, y, method_->shadePixel(host_, buffer, ts.threadIndex, &aovs));
+        });
+    }
+
+    void renderImage(RenderContext& ctx) {
+        preprocess(ctx);
+        std::vector<GatherBuffer> buffers(size_t(std::max(1, ctx.nThreads)));  // one per gathering thread
+        forEachPixel(ctx, [&](int x, int y, Sampler& sampler, ThreadState& ts) {
+            gatherPixel(ctx, x, y, sampler, &buffers[size_t(ts.threadIndex)]);
+        });
+        if (ctx.cancel && ctx.cancel->load()) return;  // the film keeps what was gathered: emitted light only
+        const PixelBounds& b = ctx.film.bounds();
+        std::vector<RGB> sums(size_t(b.area()));
+        std::vector<float> aovSums(sums.size() * channels_.size());
+        method_->shadeImage(host_, buffers, &sums, &aovSums);
+        for (int y = b.y0; y < b.y1; ++y)
+            for (int x = b.x0; x < b.x1; ++x) {
+                size_t p = size_t((y - b.y0) * b.width() + (x - b.x0));
+                ctx.film.addWeightedSum(x, y, sums[p]);
+                for (size_t k = 0; k < channels_.size(); ++k)
+                    ctx.film.addAOV(x, y, channels_[k], aovSums[p * channels_.size() + k]);
+            }
+    }
+
     HostAdapter host_;
     std::unique_ptr<ManyLightIntegrator> method_;
     std::vector<int> channels_;  // the film's channel of each of the method's AOVs
