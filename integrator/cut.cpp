@@ -41,12 +41,13 @@ struct Blocker {
     }
 };
 
-// What the cut knows of one child of a node: its representative's unshadowed M G and visibility.
+// What the cut knows of one child of a node: its representative's M G V at unit intensity, and how its visibility
+// came out. M G and V are kept as their product (20 bytes, not 32 for both: the cut copies these records).
 struct ChildRep {
-    RGB mg;                   // M G at unit intensity of the child's representative
-    RGB v;                    // its visibility: the shadow ray's transmittance, or the adaptive test's ratio
-    bool estimatedV = false;  // v is the ratio, not a ray
+    RGB mgv;  // M G at unit intensity times V (the shadow ray's transmittance, or the adaptive ratio)
     int32_t blocker = -1;     // a triangle that blocked its ray (index into the cut's blockers), or -1
+    bool visible = false;     // V is not 0
+    bool estimatedV = false;  // V is the adaptive test's ratio, not a ray
     bool hidden = false;      // the child's whole box lies in a blocker's shadow volume: V = 0 for all its lights
     bool occluded = false;    // it could contribute, but its ray was blocked or it is hidden
 };
@@ -235,18 +236,20 @@ RGB Cut::visibility(uint32_t light, float limit, bool wantBlocker) {
 ChildRep Cut::evalChild(uint32_t light, const RGB& intensity, VPLKind kind, const LightTreeNode* inner,
                         float limit, int32_t knownBlocker) {
     ChildRep c;
-    c.mg = unitMG(light);
-    if ((c.mg * intensity).isBlack()) return c;  // contributes nothing: no ray
+    RGB mg = unitMG(light);
+    if ((mg * intensity).isBlack()) return c;  // contributes nothing: no ray
     if (blocks(knownBlocker, kind, inner, light)) {
         c.blocker = knownBlocker;
         c.hidden = c.occluded = true;
         return c;
     }
-    c.v = visibility(light, limit, inner != nullptr);
+    RGB v = visibility(light, limit, inner != nullptr);
+    c.mgv = mg * v;
+    c.visible = !v.isBlack();
     c.estimatedV = lastEstimated_;
     c.blocker = lastBlocker_;
     c.hidden = inner && blocks(c.blocker, kind, inner, light);
-    c.occluded = c.v.isBlack() || c.hidden;
+    c.occluded = !c.visible || c.hidden;
     return c;
 }
 
@@ -261,15 +264,16 @@ void Cut::seed() {
 void Cut::considerLeaf(uint32_t light, VPLKind kind, const ChildRep* known) {
     const VPL& v = vpls_.lights[light];
     ChildRep c = known ? *known : evalChild(light, v.intensity, kind, nullptr, kInfinity, -1);
-    RGB unshadowed = c.mg * v.intensity;
-    RGB vis = c.v;
-    if (c.estimatedV) {
-        // A leaf's estimate must be its own: its ray, or the ratio counted in the error bound.
-        vis = visibility(light, unshadowed.luminance(), false);
-        if (lastEstimated_) skippedLeafBound_ += unshadowed.luminance();
-    }
-    total_ += unshadowed * vis;
     st_.cutSize++;
+    if (!c.estimatedV) {
+        total_ += c.mgv * v.intensity;
+        return;
+    }
+    // A leaf's estimate must be its own: its ray, or the ratio counted in the error bound.
+    RGB unshadowed = unitMG(light) * v.intensity;
+    RGB vis = visibility(light, unshadowed.luminance(), false);
+    if (lastEstimated_) skippedLeafBound_ += unshadowed.luminance();
+    total_ += unshadowed * vis;
 }
 
 // A node entering the cut; `known` is what its parent found for its representative (null for a root),
@@ -320,7 +324,7 @@ void Cut::consider(uint32_t ref, VPLKind kind, const LightTree& tree, const Chil
                 return;
             }
         }
-        share[k] = n.child[k].mg * intensity * n.child[k].v;
+        share[k] = n.child[k].mgv * intensity;
         n.estimate += share[k];
     }
     if (n.child[0].hidden && n.child[1].hidden) {  // both halves proven occluded, by different blockers
@@ -329,7 +333,7 @@ void Cut::consider(uint32_t ref, VPLKind kind, const LightTree& tree, const Chil
     }
     // Whether some representative's light is visible and another's occluded (a representative's ray that reaches
     // its light never has a blocker, so these are two different representatives).
-    bool anyVisible = !n.child[0].v.isBlack() || !n.child[1].v.isBlack();
+    bool anyVisible = n.child[0].visible || n.child[1].visible;
     bool anyOccluded = n.child[0].occluded || n.child[1].occluded;
     if (settings_.estimateLevels == 2)
         estimateFromGrandchildren(node, tree, kind, bound, share, &n, &anyVisible, &anyOccluded);
@@ -363,14 +367,14 @@ void Cut::estimateFromGrandchildren(const LightTreeNode& node, const LightTree& 
             uint32_t rep = gin ? gin->representative : leafLight(g);
             RGB intensity = intensityOf(tree, g);
             if (rep == c.representative) {
-                n->estimate += n->child[k].mg * intensity * n->child[k].v;
+                n->estimate += n->child[k].mgv * intensity;
                 continue;
             }
             grand.rep[k] = evalChild(rep, intensity, kind, gin, boundShare(bound, nodeLum, intensity),
                                      n->child[k].blocker);
             grand.known[k] = true;
-            n->estimate += grand.rep[k].mg * intensity * grand.rep[k].v;
-            *anyVisible |= !grand.rep[k].v.isBlack();
+            n->estimate += grand.rep[k].mgv * intensity;
+            *anyVisible |= grand.rep[k].visible;
             *anyOccluded |= grand.rep[k].occluded;
         }
     }
