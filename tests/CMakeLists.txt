@@ -21,7 +21,7 @@ add_subdirectory(materials)
 add_subdirectory(integrator)
 add_subdirectory(bounds)
 add_subdirectory(stress)
-add_subdirectory(media)
+add_subdirectory(grids)
 add_subdirectory(port)
 
 # The layers include only downward (tests/layers/check_layers.cmake).

@@ -52,7 +52,7 @@ struct FilmSample {
 };
 FilmSample generateFilmSample(const Camera& camera, const Filter& filter, Sampler& sampler, int x, int y, int s);
 
-// The tiled, multi-threaded pixel loop every image integrator shares (render/render_loop.cpp): 16x16 tiles handed
+// The tiled, multi-threaded pixel loop every image integrator shares (integrators/pixel_loop.cpp): 16x16 tiles handed
 // to threads from an atomic counter, each thread with its own sampler clone; fn(x, y, sampler, thread state) is
 // called once per pixel, and returns early when the render is cancelled.
 void forEachPixel(RenderContext& ctx, const std::function<void(int x, int y, Sampler&, ThreadState&)>& fn);
@@ -64,7 +64,7 @@ class PixelIntegrator : public Integrator {
     virtual RGB li(const Ray& ray, Sampler& sampler, ThreadState& ts, int x, int y) const = 0;
     // Once before the pixel loop (e.g. registering AOV channels with ctx.film).
     virtual void preprocess(RenderContext& ctx) { (void)ctx; }
-    // The tiled, multi-threaded camera-sample loop (render/render_loop.cpp).
+    // The tiled, multi-threaded camera-sample loop (integrators/pixel_loop.cpp).
     void render(RenderContext& ctx) override;
 };
 

@@ -6,4 +6,4 @@ add_library(lc_lights STATIC
   infinite_lights.cpp
   diffuse_area_light.cpp
   light_factory.cpp)
-target_link_libraries(lc_lights PUBLIC lc_geometry lc_image)
+target_link_libraries(lc_lights PUBLIC lc_shapes lc_textures lc_image)

@@ -7,7 +7,5 @@ add_library(lc_materials STATIC
   material_params.cpp
   materials.cpp
   describe_lobes.cpp
-  normal_map.cpp
-  ../textures/textures.cpp
-  ../textures/image_texture.cpp)
-target_link_libraries(lc_materials PUBLIC lc_parser lc_image lc_bounds)
+  normal_map.cpp)
+target_link_libraries(lc_materials PUBLIC lc_textures lc_bounds)

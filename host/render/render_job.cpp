@@ -10,7 +10,7 @@
 
 #include "host/core/interaction.h"
 #include "host/integrators/integrator.h"
-#include "host/render/progress.h"
+#include "host/core/progress.h"
 
 namespace lc {
 

@@ -1,6 +1,6 @@
-# lc_geometry: shapes (this folder) and their Embree scene (host/accel). CGAL is confined to loop_subdivision.cpp
-# and Assimp to ply_mesh.cpp; the parameter-reading factory is shape_factory.cpp.
-add_library(lc_geometry STATIC
+# lc_shapes: shapes. CGAL is confined to loop_subdivision.cpp and Assimp to ply_mesh.cpp; the parameter-reading
+# factory is shape_factory.cpp.
+add_library(lc_shapes STATIC
   shape.cpp
   shape_factory.cpp
   triangle_mesh.cpp
@@ -9,6 +9,5 @@ add_library(lc_geometry STATIC
   disk.cpp
   bilinear_patch.cpp
   loop_subdivision.cpp
-  ply_mesh.cpp
-  ../accel/scene_geometry.cpp)
-target_link_libraries(lc_geometry PUBLIC lc_parser embree PRIVATE assimp::assimp CGAL::CGAL)
+  ply_mesh.cpp)
+target_link_libraries(lc_shapes PUBLIC lc_parser PRIVATE assimp::assimp CGAL::CGAL)

@@ -1,4 +1,4 @@
-lc_add_test(test_geometry lc_geometry
+lc_add_test(test_geometry lc_accel
   test_triangle_mesh.cpp
   test_quadrics.cpp
   test_scene_geometry.cpp

@@ -1,4 +1,4 @@
-#include "host/render/progress.h"
+#include "host/core/progress.h"
 
 #include <unistd.h>
 

@@ -4,7 +4,7 @@
 #include <thread>
 
 #include "host/integrators/integrator.h"
-#include "host/render/progress.h"
+#include "host/core/progress.h"
 
 namespace lc {
 

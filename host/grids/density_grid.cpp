@@ -1,4 +1,4 @@
-#include "host/media/density_grid.h"
+#include "host/grids/density_grid.h"
 
 #include <openvdb/openvdb.h>
 

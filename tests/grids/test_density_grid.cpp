@@ -1,4 +1,4 @@
-// DensityGrid (host/media/density_grid.h): OpenVDB and NanoVDB files written here with known values, read back
+// DensityGrid (host/grids/density_grid.h): OpenVDB and NanoVDB files written here with known values, read back
 // and sampled; every bad input gives a SceneError that names the file (and the grid) at the caller's location.
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <limits>
 
-#include "host/media/density_grid.h"
+#include "host/grids/density_grid.h"
 
 using namespace lc;
 
