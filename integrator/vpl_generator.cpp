@@ -163,8 +163,10 @@ void addIndirectVPLs(const ManyLightHost& host, size_t budget, const VPLSettings
             const ShadingPoint& sp = hit.points[0].sp;
             beta *= hit.points[0].strength;
             // A diffuse-equivalent VPL: the surface's albedo toward where the light came from, spread as a
-            // cosine lobe (Keller 1997). Exact for Lambertian surfaces.
-            RGB albedo = host.albedo(sp);
+            // cosine lobe (Keller 1997). Exact for Lambertian surfaces. A vertex in a medium has no surface to
+            // spread it from: its VPL would emit through the phase function, a kind VPLs do not have yet (the
+            // grid-media issue), so it leaves none and the path goes on.
+            RGB albedo = sp.inMedium() ? RGB(0.f) : host.albedo(sp);
             if (!albedo.isBlack()) {
                 VPL v;
                 v.kind = VPLKind::Oriented;
