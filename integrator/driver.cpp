@@ -44,9 +44,8 @@ RGB ManyLightIntegrator::li(const ManyLightHost& host, const CameraRay& ray, uin
                             AovSink* aovs) const {
     thread_local GatherBuffer buffer;  // one camera sample's gather points, reused by the thread
     buffer.clear();
-    RGB L = host.findGatherPoints(ray.o, ray.d, Normal3(0, 0, 0), ray.time, pathSeed, kMaxPointsPerRay, &buffer);
+    RGB L = gather(host, ray, pathSeed, -1, 1.f, &buffer);
     Counters& c = counters_[size_t(thread)];
-    c.samples++;
     for (const GatherPoint& g : buffer.points) L += g.strength * shade(host, g.sp, c, aovs);
     return L;
 }
@@ -105,7 +104,6 @@ void ManyLightIntegrator::shadeImage(const ManyLightHost& host, const std::vecto
 ManyLightIntegrator::Counters ManyLightIntegrator::totals() const {
     Counters t;
     for (const Counters& c : counters_) {
-        t.samples += c.samples;
         t.shadingPoints += c.shadingPoints;
         t.shadowRays += c.shadowRays;
         t.shadowRaysSkipped += c.shadowRaysSkipped;

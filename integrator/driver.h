@@ -79,7 +79,7 @@ class ManyLightIntegrator {
     explicit ManyLightIntegrator(const VPLSettings& vplSettings) : vplSettings_(vplSettings) {}
     // What every method counts, per thread (padded so threads do not share a cache line).
     struct Counters {
-        long long samples = 0, shadingPoints = 0, shadowRays = 0, shadowRaysSkipped = 0, nodesVisited = 0;
+        long long shadingPoints = 0, shadowRays = 0, shadowRaysSkipped = 0, nodesVisited = 0;
         long long cutSizeSum = 0, clustersCulled = 0, patchProofs = 0;
         std::vector<long long> cutHistogram = std::vector<long long>(12, 0);  // cut sizes by power of two
         char pad[64];

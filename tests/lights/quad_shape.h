@@ -1,5 +1,5 @@
 // Test-only shape: parallelograms p0 + s e1 + t e2 (s, t in [0,1]) with analytic area sampling, so the light
-// tests do not depend on lc_geometry's shapes.
+// tests do not depend on lc_shapes' shapes.
 #pragma once
 
 #include <vector>
