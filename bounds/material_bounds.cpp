@@ -39,9 +39,10 @@ namespace {
 class DirSet {
   public:
     enum class Kind { LocalBox, Cone, WorldBox, FastNegatedWorldBox };
-    static DirSet localBox(const Bounds3& b) {
+    static DirSet localBox(const Bounds3& b) { return localBox(Box3d(b)); }
+    static DirSet localBox(const Box3d& b) {
         DirSet s(Kind::LocalBox);
-        s.box_ = Box3d(b);
+        s.box_ = b;
         return s;
     }
     static DirSet cone(const DirectionCone& c) {
@@ -198,41 +199,58 @@ double reflectionBound(const MaterialLobes::Microfacet& m, const V3d& wo, const 
 // The lobe under a coat of relative IOR eta > 1 (Microfacet::coatEta). Inside directions are
 // R(w) = (w_x / eta, w_y / eta, sqrt(1 - (1 - w_z^2) / eta^2)), with cos theta' >= cos theta, so
 // f cos_i <= f_lobe(R(wo), R(wi)) cos_i': the lobe's reflection bound over R(S), S the upper part of the set.
-// R shrinks polar angles (d theta' / d theta = cos theta / (eta cos theta') <= 1 for eta >= 1) and azimuthal
-// circles (sin theta' / sin theta = 1 / eta), so it is 1-Lipschitz on the upper hemisphere, which holds the
-// minor arc between any two of its points: a cone of half-angle beta around an upper axis a maps into the cone
-// of half-angle beta around R(a). Every R(w) also has z >= sqrt(1 - 1 / eta^2).
+// R(S) lies in the box of the images of the bounds of S's unit box: each coordinate of R(w) is monotone in the
+// same coordinate of w (z' increases with z >= 0). (Before, a cone: R is 1-Lipschitz on the upper hemisphere, so a
+// cone of half-angle beta around an upper axis a maps into the cone of half-angle beta around R(a). That keeps
+// the half-angle R shrinks by up to 1 / eta, which cost glossy lobes orders of magnitude: median 3.6x, p90 up to
+// 1e8 at alpha = 1e-3, docs/bound-tests.md. Taking the smaller of both changed no quantile in the third digit;
+// the cone is left for an empty box only.)
+// Every R(w) also has z >= sqrt(1 - 1 / eta^2). The bound of f_lobe cos_i' then carries the factor
+// max cos_i / cos_i' over the set, which increases with cos_i (d/dz z / z'(z) = (1 - 1 / eta^2) / z'^3 > 0): its
+// value at the set's largest cos_i, 1 when the set reaches the normal, small for light near the horizon.
 double coatedReflectionBound(const MaterialLobes::Microfacet& m, const V3d& wo, const DirSet& s, double cosUp,
                              const Box3d& unitUp) {
     if (!(cosUp > 0)) return 0;
     double eta = m.coatEta;
-    auto refractUp = [eta](const V3d& w) {
-        return V3d(w.x / eta, w.y / eta, std::sqrt(std::max(0.0, 1 - (1 - w.z * w.z) / (eta * eta))));
-    };
+    auto refractZ = [eta](double z) { return std::sqrt(std::max(0.0, 1 - (1 - z * z) / (eta * eta))); };
+    auto refractUp = [eta, &refractZ](const V3d& w) { return V3d(w.x / eta, w.y / eta, refractZ(w.z)); };
     double zMinIn = std::sqrt(1 - 1 / (eta * eta));
-    // A cone around the middle of the set's upper directions; when that middle is not above the surface (or
-    // the set reaches its opposite), the cone of every inside direction.
-    V3d mid = 0.5 * (unitUp.lo + unitUp.hi);
-    DirectionCone inside{Vec3(0, 0, 1), roundDown(zMinIn)};
-    if (mid.z > 0) {
-        V3d a = normalize(mid);
-        double cosBeta = clampd(-s.maxCos(-a), -1, 1);  // the smallest cos(a, w) over the set
-        V3d ra = normalize(refractUp(a));
-        // Rounded outward: the cone is used in float and its half-angle widened by ~1e-6 rad.
-        if (cosBeta > -1)
-            inside = {Vec3(float(ra.x), float(ra.y), float(ra.z)), float(std::max(-1.0, cosBeta - 1e-6))};
-    }
-    DirSet in = DirSet::cone(inside);
-    double cosUpIn = std::min(1.0, in.maxCosAxis(2, 1));
-    if (!(cosUpIn > 0)) return 0;
-    Box3d unitIn = in.unitBox(cosUpIn, 1);
-    unitIn.lo.z = std::max(unitIn.lo.z, zMinIn * (1 - 1e-9));
-    if (unitIn.empty()) return 0;
     V3d woIn = refractUp(wo);
     Vec3 woInFloat(float(woIn.x), float(woIn.y), float(woIn.z));
     MaterialLobes::Microfacet lobe = m;
     lobe.coatEta = 0;
-    return reflectionBound(lobe, woIn, woInFloat, in, cosUpIn, unitIn);
+    auto boundInside = [&](const DirSet& in) {
+        double cosUpIn = std::min(1.0, in.maxCosAxis(2, 1));
+        if (!(cosUpIn > 0)) return 0.0;
+        Box3d unitIn = in.unitBox(cosUpIn, 1);
+        unitIn.lo.z = std::max(unitIn.lo.z, zMinIn * (1 - 1e-9));
+        if (unitIn.empty()) return 0.0;
+        return reflectionBound(lobe, woIn, woInFloat, in, cosUpIn, unitIn);
+    };
+    // The box of R(unitUp), padded by 1e-12 for the double rounding of R.
+    constexpr double kPad = 1e-12;
+    Box3d refracted(V3d(unitUp.lo.x / eta - kPad, unitUp.lo.y / eta - kPad, refractZ(std::max(0.0, unitUp.lo.z)) - kPad),
+                    V3d(unitUp.hi.x / eta + kPad, unitUp.hi.y / eta + kPad, refractZ(std::min(1.0, unitUp.hi.z)) + kPad));
+    double bound;
+    if (!refracted.empty()) {
+        bound = boundInside(DirSet::localBox(refracted));
+    } else {
+        // The cone around the middle of the set's upper directions; when that middle is not above the surface
+        // (or the set reaches its opposite), the cone of every inside direction.
+        V3d mid = 0.5 * (unitUp.lo + unitUp.hi);
+        DirectionCone inside{Vec3(0, 0, 1), roundDown(zMinIn)};
+        if (mid.z > 0) {
+            V3d a = normalize(mid);
+            double cosBeta = clampd(-s.maxCos(-a), -1, 1);  // the smallest cos(a, w) over the set
+            V3d ra = normalize(refractUp(a));
+            // Rounded outward: the cone is used in float and its half-angle widened by ~1e-6 rad.
+            if (cosBeta > -1)
+                inside = {Vec3(float(ra.x), float(ra.y), float(ra.z)), float(std::max(-1.0, cosBeta - 1e-6))};
+        }
+        bound = boundInside(DirSet::cone(inside));
+    }
+    double cosRatio = std::min(1.0, cosUp / std::max(refractZ(cosUp), zMinIn)) * (1 + 1e-12);
+    return bound * cosRatio;
 }
 
 double transmissionBound(const MaterialLobes::Microfacet& m, double etap, const V3d& wo, const Vec3& woFloat,

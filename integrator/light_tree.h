@@ -26,6 +26,7 @@ static_assert(sizeof(LightTreeNode) == 64, "a light tree node should fill one ca
 constexpr uint32_t kLeafBit = 0x80000000u;
 inline bool isLeaf(uint32_t ref) { return ref & kLeafBit; }
 inline uint32_t leafLight(uint32_t ref) { return ref & ~kLeafBit; }
+inline uint32_t makeLeafRef(uint32_t light) { return light | kLeafBit; }
 
 // What the cut algorithm needs of a node or a leaf.
 struct ClusterInfo {
@@ -59,6 +60,7 @@ class LightTree {
     size_t lightCount() const { return lightCount_; }
     uint32_t root() const { return root_; }
     const LightTreeNode& node(uint32_t i) const { return nodes_[i]; }
+    size_t nodeCount() const { return nodes_.size(); }
     ClusterInfo info(uint32_t ref, const VPLSet& vpls) const;
     size_t memoryBytes() const { return nodes_.size() * sizeof(LightTreeNode); }
     int depth() const;

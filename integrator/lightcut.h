@@ -95,6 +95,18 @@ struct LightForest {
 // can contribute (behind the surface, outside every cone). +inf when the point lies inside the cluster.
 float clusterErrorBound(const ClusterInfo& cluster, VPLKind kind, const ShadingPoint& sp, float minDist2);
 
+// What one cut did, node by node: for tests that hold every node to its bound and check every culled cluster
+// against rays (tests/cuts/). Refs are a tree's node references (light_tree.h: isLeaf, leafLight).
+class CutObserver {
+  public:
+    virtual ~CutObserver() = default;
+    // An inner node entered the cut with this error bound (luminance) and estimate (before any refinement); a
+    // node whose bound is 0 (no light of it can reach the point) is reported too, and dropped.
+    virtual void node(VPLKind kind, uint32_t ref, float bound, const RGB& estimate) = 0;
+    // A node, or a leaf, was proven hidden by occlusion culling: it adds nothing and no ray was cast for it.
+    virtual void culled(VPLKind kind, uint32_t ref) = 0;
+};
+
 class LightcutEvaluator {
   public:
     LightcutEvaluator(const VPLSet& vpls, const LightForest& forest, const ManyLightHost& host,
@@ -102,6 +114,8 @@ class LightcutEvaluator {
         : vpls_(vpls), forest_(forest), host_(host), settings_(settings), absoluteFloor_(absoluteFloor) {}
     // Radiance reflected toward sp.wo from all VPLs, approximated by a cut.
     RGB evaluate(const ShadingPoint& sp, CutStats* stats) const;
+    // The same cut, reporting its nodes and culled clusters to `observer` (tests; compiled apart, cut_impl.h).
+    RGB evaluate(const ShadingPoint& sp, CutStats* stats, CutObserver& observer) const;
 
   private:
     const VPLSet& vpls_;

@@ -21,6 +21,7 @@ add_subdirectory(materials)
 add_subdirectory(integrator)
 add_subdirectory(bounds)
 add_subdirectory(stress)
+add_subdirectory(cuts)
 add_subdirectory(grids)
 add_subdirectory(port)
 

@@ -96,6 +96,7 @@ struct RefLobes {
     struct Mf {
         double ax = 1, ay = 1, scale = 1, eta = 1;
         bool transmission = false;
+        double coatEta = 0;  // reflection under a coat of this relative IOR (> 1): the lobe at refracted directions
     };
     std::vector<Mf> mf;
 };
@@ -114,6 +115,16 @@ inline double refLambda(const RefLobes::Mf& l, D3 w) {
     return 0.5 * (std::sqrt(1 + (l.ax * l.ax * w.x * w.x + l.ay * l.ay * w.y * w.y) / c2) - 1);
 }
 inline double refG(const RefLobes::Mf& l, D3 wo, D3 wi) { return 1 / (1 + refLambda(l, wo) + refLambda(l, wi)); }
+// GGX reflection f (no cosine) for wo, wi on the same side (+z after mirroring).
+inline double refReflection(const RefLobes::Mf& l, D3 wo, D3 wi) {
+    D3 h = normd(wo + wi);
+    return l.scale * refD(l, h) * refG(l, wo, wi) / (4 * wo.z * wi.z);
+}
+// A direction above the surface refracted into a coat of relative IOR eta (Snell's law, z stays > 0).
+inline D3 refIntoCoat(D3 w, double eta) {
+    double s2 = (1 - w.z * w.z) / (eta * eta);
+    return D3(w.x / eta, w.y / eta, std::sqrt(std::max(0.0, 1 - s2)));
+}
 
 // f(wo, wi) |cos theta_i| with F replaced by scale (reflection) and (1 - F) / eta^2 by scale (transmission in
 // radiance transport; eta = relative IOR of wi's side over wo's side, as MaterialLobes defines it).
@@ -124,9 +135,14 @@ inline double refFCos(const RefLobes& L, D3 wo, D3 wi) {
     double f = same ? L.R / kPiD : L.T / kPiD;
     for (const RefLobes::Mf& l : L.mf) {
         if (!l.transmission && same) {
-            D3 h = normd(wo + wi);
-            if (h.z < 0) h = -1.0 * h;
-            f += l.scale * refD(l, h) * refG(l, wo, wi) / (4 * cosO * cosI);
+            // Mirrored to +z (reflection is symmetric in z); a coated lobe sees the directions inside the coat
+            // (MaterialLobes::Microfacet::coatEta: f = scale f_lobe(R(wo), R(wi)), times the outside cos_i).
+            D3 o = wo.z > 0 ? wo : D3(wo.x, wo.y, -wo.z), i = wo.z > 0 ? wi : D3(wi.x, wi.y, -wi.z);
+            if (l.coatEta > 1) {
+                o = refIntoCoat(o, l.coatEta);
+                i = refIntoCoat(i, l.coatEta);
+            }
+            f += refReflection(l, o, i);
         } else if (l.transmission && !same) {
             double etap = l.eta;  // relative IOR of wi's side over wo's side
             D3 H = wo + etap * wi;

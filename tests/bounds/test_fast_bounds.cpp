@@ -16,7 +16,7 @@ using namespace lc::bt;
 
 namespace {
 
-// LC_BOUNDS_CONFIGS overrides the count (sanitizer runs), as in test_tightness.cpp.
+// LC_BOUNDS_CONFIGS overrides the count (sanitizer runs; the tightness tests take LC_TIGHTNESS_CONFIGS).
 int configCount() {
     const char* e = std::getenv("LC_BOUNDS_CONFIGS");
     return e ? std::max(100, std::atoi(e)) : 1000000;

@@ -1,206 +1,95 @@
 #include "tests/bounds/tightness_harness.h"
 
-#include "tests/bounds/tightness_thresholds.h"
-
 #include <atomic>
+#include <cstdlib>
+#include <fstream>
 #include <thread>
+
+#include "bounds/fast_bounds.h"
+#include "tests/bounds/tightness_thresholds.h"
+#include "tests/bounds/true_maximum.h"
 
 namespace lc {
 namespace bt {
 
-namespace {
-
-Bounds3 boundsOf(const std::vector<Vec3>& pts) {
-    Bounds3 b;
-    for (const Vec3& y : pts) b.expand(y);
-    return b;
-}
-
-Vec3 randomInBox(TestRng& r, const Bounds3& b) {
-    return Vec3(float(r.uniform(b.pMin.x, b.pMax.x)), float(r.uniform(b.pMin.y, b.pMax.y)),
-                float(r.uniform(b.pMin.z, b.pMax.z)));
-}
-
-DirectionCone randomCone(TestRng& r, D3 axis, double half) {
-    DirectionCone c;
-    c.axis = unitFloat(axis);
-    c.cosHalfAngle = half >= kPiD ? -1.f : float(std::cos(half));
-    return c;
-}
-
-void sampleNormals(TestRng& r, Config& c) {
-    c.n.clear();
-    D3 axis = normd(D3(c.normals.axis)), t1, t2;
-    basisD(axis, &t1, &t2);
-    for (size_t i = 0; i < c.y.size(); ++i)
-        c.n.push_back(sampleConeBasis(r, axis, t1, t2, c.normals.cosHalfAngle, 0.1));
-}
-
-Vec3 grazingWo(TestRng& r) {
-    double z = (r.chance(0.5) ? 1 : -1) * r.logUniform(1e-7, 1e-2), phi = 2 * kPiD * r.u();
-    double s = std::sqrt(1 - z * z);
-    return normalize(Vec3(float(s * std::cos(phi)), float(s * std::sin(phi)), float(z)));
-}
-
-}  // namespace
-
-Config makeBoxConfig(TestRng& r, LightType type, bool degenerate) {
-    Config c;
-    c.regular = !degenerate;
-    double dist = 1;
-    do {
-        c.p = D3(r.uniform(-10, 10), r.uniform(-10, 10), r.uniform(-10, 10)).f();
-        c.frame = Frame::fromZ(unitFloat(uniformSphere(r)));
-        c.wo = unitFloat(uniformSphere(r));
-        dist = r.logUniform(0.3, 30);
-        D3 centre = D3(c.p) + dist * uniformSphere(r);
-        double size = dist * r.logUniform(0.003, 1.5);
-        D3 ext(size * r.uniform(0.1, 1), size * r.uniform(0.1, 1), size * r.uniform(0.1, 1));
-        if (r.chance(0.2)) {  // flat clusters (lights on a plane, as VPLs on a wall)
-            int k = r.index(3);
-            (k == 0 ? ext.x : (k == 1 ? ext.y : ext.z)) = 0;
-        }
-        const int count = 8;
-        c.y.clear();
-        for (int i = 0; i < count; ++i)
-            c.y.push_back(D3(centre.x + ext.x * r.uniform(-1, 1), centre.y + ext.y * r.uniform(-1, 1),
-                             centre.z + ext.z * r.uniform(-1, 1))
-                              .f());
-        c.box = boundsOf(c.y);
-    } while (c.box.inside(c.p));
-    if (type == LightType::Oriented) {
-        c.normals = randomCone(r, uniformSphere(r), r.chance(0.2) ? 0.0 : r.uniform(0, kPiD));
-        sampleNormals(r, c);
-    }
-    c.minDist2 = r.chance(0.5) ? 0.f : float(sqr(float(dist * r.logUniform(1e-3, 0.3))));
-    if (!degenerate) return c;
-
-    // Degenerate variants, one to three at a time.
-    int mods = 0;
-    while (mods == 0) {
-        for (int m = 0; m < 10; ++m) {
-            if (!r.chance(0.18)) continue;
-            ++mods;
-            switch (m) {
-                case 0:  // zero-size cluster
-                    for (Vec3& y : c.y) y = c.y[0];
-                    c.box = Bounds3(c.y[0]);
-                    break;
-                case 1: {  // shading point on the box surface
-                    int k = r.index(3);
-                    Vec3 q = randomInBox(r, c.box);
-                    q[k] = r.chance(0.5) ? c.box.pMin[k] : c.box.pMax[k];
-                    c.p = q;
-                    break;
-                }
-                case 2: c.p = randomInBox(r, c.box); break;  // shading point inside the box
-                case 3: c.wo = grazingWo(r); break;
-                case 4: c.frame = Frame::fromZ(Vec3(0, 0, r.chance(0.5) ? 1.f : -1.f)); break;
-                case 5: {  // cone axis along +-z or +-the shading normal
-                    D3 a = r.chance(0.5) ? D3(0, 0, 1) : D3(c.frame.z);
-                    if (r.chance(0.5)) a = -1.0 * a;
-                    c.normals.axis = unitFloat(a);
-                    break;
-                }
-                case 6: {  // exact half-angles 0, 90, 120, 180 degrees
-                    const float cs[4] = {1.f, 0.f, -0.5f, -1.f};
-                    c.normals.cosHalfAngle = cs[r.index(4)];
-                    break;
-                }
-                case 7:  // lights exactly at box corners
-                    for (size_t i = 0; i < c.y.size(); i += 2) c.y[i] = c.box.corner(r.index(8));
-                    break;
-                case 8: {  // the cluster lies in the tangent plane: cos_i = 0 for every light
-                    c.frame = Frame();
-                    for (Vec3& y : c.y) y.z = c.p.z;
-                    c.box = boundsOf(c.y);
-                    if (c.box.inside(c.p)) c.p.x = c.box.pMin.x - 1;
-                    break;
-                }
-                case 9: {  // the cluster straddles the tangent plane
-                    c.frame = Frame();
-                    float dz = c.p.z - 0.5f * (c.box.pMin.z + c.box.pMax.z);
-                    for (Vec3& y : c.y) y.z += dz;
-                    c.box = boundsOf(c.y);
-                    break;
-                }
-            }
-        }
-    }
-    if (type == LightType::Oriented) sampleNormals(r, c);
-    return c;
-}
-
-Config makeDirectionalConfig(TestRng& r, bool degenerate) {
-    Config c;
-    c.regular = !degenerate;
-    c.wo = unitFloat(uniformSphere(r));
-    D3 axis = uniformSphere(r);
-    double half = r.chance(0.1) ? kPiD : r.logUniform(1e-3, kPiD);
-    bool horizon = false;
-    if (degenerate) {
-        int mods = 0;
-        while (mods == 0) {
-            for (int m = 0; m < 5; ++m) {
-                if (!r.chance(0.3)) continue;
-                ++mods;
-                switch (m) {
-                    case 0: half = 0; break;
-                    case 1: axis = D3(0, 0, r.chance(0.5) ? 1 : -1); break;
-                    case 2: c.wo = grazingWo(r); break;
-                    case 3: {
-                        const double hs[3] = {0, kPiD / 2, kPiD};
-                        half = hs[r.index(3)];
-                        break;
-                    }
-                    case 4: horizon = true; break;
-                }
-            }
-        }
-    }
-    if (horizon) {  // incident directions on and around the horizon
-        double phi = 2 * kPiD * r.u();
-        axis = D3(std::cos(phi), std::sin(phi), 0);
-        half = std::min(half, 0.3);
-    }
-    c.dirCone = randomCone(r, axis, half);
-    D3 a = normd(D3(c.dirCone.axis));
-    D3 t1, t2;
-    basisD(a, &t1, &t2);
-    for (int i = 0; i < 8; ++i) {
-        D3 w = sampleConeBasis(r, a, t1, t2, c.dirCone.cosHalfAngle, 0.1);
-        if (horizon && r.chance(0.3) && c.dirCone.cosHalfAngle <= std::sqrt(1 - a.z * a.z)) {
-            // exactly horizontal and inside the cone (the axis itself is horizontal up to float rounding)
-            D3 h = normd(D3(a.x, a.y, 0));
-            if (dotd(h, a) >= c.dirCone.cosHalfAngle) w = h;
-        }
-        c.dirs.push_back(w);
-    }
-    return c;
+long tightnessConfigsPerCase() {
+    const char* e = std::getenv("LC_TIGHTNESS_CONFIGS");
+    return e ? std::max(100L, std::atol(e)) : 100000L;
 }
 
 namespace {
+
+D3 fromLocalD(const Frame& f, D3 l) { return l.x * D3(f.x) + l.y * D3(f.y) + l.z * D3(f.z); }
+
+D3 clampToBox(D3 q, const Bounds3& b) {
+    return D3(std::clamp(q.x, double(b.pMin.x), double(b.pMax.x)), std::clamp(q.y, double(b.pMin.y), double(b.pMax.y)),
+              std::clamp(q.z, double(b.pMin.z), double(b.pMax.z)));
+}
+
+// Seeds of the box searches: the lights, the box's centre and corners, the point nearest the shading point,
+// points of the box along the lobes' peak directions from p, and (oriented) along the normal cone's axis.
+std::vector<D3> boxSeeds(const BoxTerms& t) {
+    const Bounds3& b = t.c.box;
+    std::vector<D3> s;
+    for (const Vec3& y : t.c.y) s.push_back(D3(y));
+    D3 centre = 0.5 * (D3(b.pMin) + D3(b.pMax));
+    s.push_back(centre);
+    for (int k = 0; k < 8; ++k) s.push_back(D3(b.corner(k)));
+    s.push_back(clampToBox(t.p, b));
+    double dist = lend(centre - t.p);
+    std::vector<D3> dirs;
+    for (const D3& l : lobePeaks(t.mat.ref, t.wo)) dirs.push_back(normd(fromLocalD(t.c.frame, l)));
+    if (t.type == LightType::Oriented) dirs.push_back(-1.0 * t.axis);
+    for (const D3& d : dirs) {
+        double tc = dotd(centre - t.p, d);
+        if (tc > 0) s.push_back(clampToBox(t.p + tc * d, b));
+        // Where the ray along d crosses the box (slab test): its entry and midpoint.
+        double t0 = 0, t1 = 1e300;
+        for (int k = 0; k < 3; ++k) {
+            double o = k == 0 ? t.p.x : (k == 1 ? t.p.y : t.p.z), dk = k == 0 ? d.x : (k == 1 ? d.y : d.z);
+            double lo = b.pMin[k], hi = b.pMax[k];
+            if (dk == 0) {
+                if (o < lo || o > hi) t1 = -1;
+                continue;
+            }
+            double a = (lo - o) / dk, c = (hi - o) / dk;
+            t0 = std::max(t0, std::min(a, c));
+            t1 = std::min(t1, std::max(a, c));
+        }
+        if (t0 <= t1) {  // along the ray inside the box: 6 points, geometrically spaced from its entry
+            double first = std::max(t0, 1e-6 * dist);
+            for (int k = 0; k < 6; ++k) s.push_back(clampToBox(t.p + (first * std::pow(t1 / first, k / 5.0)) * d, b));
+        }
+        s.push_back(clampToBox(t.p + dist * d, b));
+        // Where G saturates (d^2 = minDist2), the product M G peaks along the lobe's direction.
+        if (t.c.minDist2 > 0) s.push_back(clampToBox(t.p + std::sqrt(double(t.c.minDist2)) * d, b));
+    }
+    return s;
+}
 
 struct Metric {
-    Ratios ratios;
+    Ratios regular, degenerate;
     long violations = 0, evaluated = 0, infinite = 0;
     double worst = 1e300;  // smallest bound / truth seen
     std::vector<std::string> messages;
-    void check(double bound, double truth, bool regular, const char* what, uint64_t chunk, long index) {
+    void check(double bound, double truth, bool isRegular, const char* what, uint64_t chunk, long index) {
         ++evaluated;
         if (std::isinf(bound)) ++infinite;
         if (violates(bound, truth)) {
             ++violations;
-            if (messages.size() < 3)
-                messages.push_back(std::string(what) + ": bound " + std::to_string(bound) +
-                                   " below the true maximum " + std::to_string(truth) + " (chunk " +
-                                   std::to_string(chunk) + ", config " + std::to_string(index) + ")");
+            if (messages.size() < 3) {
+                char text[160];
+                std::snprintf(text, sizeof text, "%s: bound %.9g below the true maximum %.9g (chunk %llu, config %ld)",
+                              what, bound, truth, static_cast<unsigned long long>(chunk), index);
+                messages.push_back(text);
+            }
         }
         if (truth > 0 && std::isfinite(truth) && bound / truth < worst) worst = bound / truth;
-        if (regular) ratios.add(bound, truth);
+        (isRegular ? regular : degenerate).add(bound, truth);
     }
     void merge(const Metric& o) {
-        ratios.r.insert(ratios.r.end(), o.ratios.r.begin(), o.ratios.r.end());
+        regular.r.insert(regular.r.end(), o.regular.r.begin(), o.regular.r.end());
+        degenerate.r.insert(degenerate.r.end(), o.degenerate.r.begin(), o.degenerate.r.end());
         violations += o.violations;
         evaluated += o.evaluated;
         infinite += o.infinite;
@@ -210,66 +99,73 @@ struct Metric {
     }
 };
 
-// G of one light: max(0, cos phi) / max(d^2, minDist2) (oriented) or 1 / max(d^2, minDist2) (omni).
-double trueG(LightType type, const Config& c, size_t i) {
-    D3 v = D3(c.p) - D3(c.y[i]);
-    double d2 = dotd(v, v), md2 = c.minDist2;
-    double inv = std::max(d2, md2) > 0 ? 1 / std::max(d2, md2) : kInfinity;
-    if (type == LightType::Omni) return inv;
-    if (d2 == 0) return inv;  // direction undefined: the largest value any normal could give
-    double cp = std::max(0.0, dotd(c.n[i], v) / std::sqrt(d2));
-    return cp == 0 ? 0 : cp * inv;
+const std::vector<const char*>& metricNames(bool boxed) {
+    static const std::vector<const char*> box = {"G", "Gfast", "M", "Mlocal", "Mfast", "MG", "MGfast"},
+                                          cone = {"M"};
+    return boxed ? box : cone;
 }
-
-}  // namespace
-
-namespace {
 
 struct ChunkResult {
     std::vector<Metric> metrics;
-    long worldAboveLocal = 0;
+    long worldAboveLocal = 0, evaluations = 0;
 };
+
+// The fast path of the cut's inner loop for this cluster: G and M from one CosineBox of the vectors p - y.
+void fastBounds(LightType type, const Config& c, const Material& mat, double* g, double* m, double* mg) {
+    Bounds3 fromLights = vectorsToPointFast(c.box, c.p);
+    CosineBox cosines(fromLights);
+    float cosG = type == LightType::Omni ? 1.f : cosineBoundConeFast(cosines, c.normals);
+    float d2 = std::max(minSquaredLengthFast(fromLights), c.minDist2);
+    *g = cosG == 0 ? 0.0 : (d2 > 0 ? double(cosG / d2) : kInfinity);
+    const MaterialLobes& l = mat.lobes;
+    *m = l.isDiffuseOnly()
+             ? diffuseBoundFast(l.diffuseReflectance, l.diffuseTransmittance, c.wo.z, c.frame.z, cosines)
+             : materialBoundFast(l, c.wo, cosines, c.frame);
+    // As the cut multiplies them (integrator/lightcut.cpp: 1e-5 relative for the float products).
+    *mg = (*g == 0 || *m == 0) ? 0.0 : double(float(*m) * float(*g) * (1 + 1e-5f));
+}
+
+void runBoxConfig(LightType type, const Material& mat, const Config& c, uint64_t seed, long i, ChunkResult* res) {
+    Bounds3 from = vectorsToPoint(c.box, c.p), to(-from.pMax, -from.pMin);
+    double g = type == LightType::Omni ? omniBound(from, c.minDist2) : orientedBound(from, c.normals, c.minDist2);
+    double mW = materialBoundBox(mat.lobes, c.wo, to, c.frame);
+    double mL = materialBoundBox(mat.lobes, c.wo, boxToFrame(to, c.frame));
+    double mg = (g == 0 || mW == 0) ? 0 : mW * g;
+    double gF, mF, mgF;
+    fastBounds(type, c, mat, &gF, &mF, &mgF);
+
+    int evals = 0;
+    BoxTruth truth = boxTruth(type, c, mat, &evals);
+    double tg = truth.g, tm = truth.m, tmg = truth.mg;
+    res->evaluations += evals;
+    std::vector<Metric>& m = res->metrics;
+    m[0].check(g, tg, c.regular, "G", seed, i);
+    m[1].check(gF, tg, c.regular, "G (fast)", seed, i);
+    m[2].check(mW, tm, c.regular, "M (world box)", seed, i);
+    m[3].check(mL, tm, c.regular, "M (local box)", seed, i);
+    m[4].check(mF, tm, c.regular, "M (fast)", seed, i);
+    m[5].check(mg, tmg, c.regular, "M*G", seed, i);
+    m[6].check(mgF, tmg, c.regular, "M*G (fast)", seed, i);
+    if (c.regular && mW > mL * (1 + 1e-3)) ++res->worldAboveLocal;
+}
 
 // One chunk of configurations of one case, with its own seed (results do not depend on the thread count).
 ChunkResult runChunk(LightType type, const MaterialFamily& family, int ci, uint64_t seed, long count) {
     bool boxed = type != LightType::Directional;
     ChunkResult res;
-    res.metrics.resize(boxed ? 4 : 1);
+    res.metrics.resize(metricNames(boxed).size());
     TestRng r(seed);
     for (long i = 0; i < count; ++i) {
         bool degenerate = i % 5 == 4;
         Material mat = family.make(r, ci);
         if (boxed) {
-            Config c = makeBoxConfig(r, type, degenerate);
-            Bounds3 from = vectorsToPoint(c.box, c.p), to(-from.pMax, -from.pMin);
-            double g = type == LightType::Omni ? omniBound(from, c.minDist2)
-                                               : orientedBound(from, c.normals, c.minDist2);
-            double mW = materialBoundBox(mat.lobes, c.wo, to, c.frame);
-            double mL = materialBoundBox(mat.lobes, c.wo, boxToFrame(to, c.frame));
-            double mg = (g == 0 || mW == 0) ? 0 : mW * g;
-            double tg = 0, tm = 0, tmg = 0;
-            D3 wo = normd(D3(c.wo));
-            for (size_t k = 0; k < c.y.size(); ++k) {
-                double gk = trueG(type, c, k);
-                D3 v = D3(c.y[k]) - D3(c.p);
-                double mk = 0;
-                if (dotd(v, v) > 0) mk = refFCos(mat.ref, wo, normd(toLocalD(c.frame, v)));
-                tg = std::max(tg, gk);
-                tm = std::max(tm, mk);
-                if (gk > 0 && mk > 0) tmg = std::max(tmg, gk * mk);
-            }
-            res.metrics[0].check(g, tg, c.regular, "G", seed, i);
-            res.metrics[1].check(mW, tm, c.regular, "M (world box)", seed, i);
-            res.metrics[2].check(mL, tm, c.regular, "M (local box)", seed, i);
-            res.metrics[3].check(mg, tmg, c.regular, "M*G", seed, i);
-            if (c.regular && mW > mL * (1 + 1e-3)) ++res.worldAboveLocal;
+            runBoxConfig(type, mat, makeBoxConfig(r, type, degenerate), seed, i, &res);
         } else {
             Config c = makeDirectionalConfig(r, degenerate);
-            double m = materialBound(mat.lobes, c.wo, c.dirCone);
-            double tm = 0;
-            D3 wo = normd(D3(c.wo));
-            for (const D3& w : c.dirs) tm = std::max(tm, refFCos(mat.ref, wo, w));
-            res.metrics[0].check(m, tm, c.regular, "M (cone)", seed, i);
+            int evals = 0;
+            res.metrics[0].check(materialBound(mat.lobes, c.wo, c.dirCone), directionalTruth(c, mat, &evals),
+                                 c.regular, "M (cone)", seed, i);
+            res.evaluations += evals;
         }
     }
     return res;
@@ -277,13 +173,115 @@ ChunkResult runChunk(LightType type, const MaterialFamily& family, int ci, uint6
 
 }  // namespace
 
-void runFamily(LightType type, const MaterialFamily& family, int configs, uint64_t seed, bool checkThresholds) {
+BoxTruth boxTruth(LightType type, const Config& c, const Material& mat, int* evaluations) {
+    BoxTerms t(c, type, mat);
+    std::vector<D3> seeds = boxSeeds(t);
+    SearchBudget budget;
+    BoxTruth truth;
+    D3 atG, atM;
+    truth.g = maximizeOverBox([&](D3 y) { return t.g(y); }, c.box, t.p, seeds, budget, evaluations, &atG);
+    truth.m = maximizeOverBox([&](D3 y) { return t.m(y); }, c.box, t.p, seeds, budget, evaluations, &atM);
+    // A shading point inside the box (or on it) sees every direction into the box from arbitrarily close, where
+    // the box search's steps are coarse: M's maximum over those directions, searched on the sphere.
+    if (c.box.inside(c.p)) {
+        Bounds3 b = c.box;
+        bool flat = false;
+        for (int k = 0; k < 3; ++k) flat = flat || b.pMin[k] == b.pMax[k];
+        if (!flat) {
+            auto into = [&](D3 w) {
+                const double d[3] = {w.x, w.y, w.z};
+                for (int k = 0; k < 3; ++k)
+                    if ((c.p[k] == b.pMin[k] && d[k] < 0) || (c.p[k] == b.pMax[k] && d[k] > 0)) return 0.0;
+                return t.m(t.p + 1e-3 * lend(D3(b.pMax) - D3(b.pMin)) * w);
+            };
+            std::vector<D3> dirs;
+            for (const D3& l : lobePeaks(mat.ref, t.wo)) dirs.push_back(normd(fromLocalD(c.frame, l)));
+            D3 toM = atM - t.p;
+            if (dotd(toM, toM) > 0) dirs.push_back(normd(toM));
+            D3 best;
+            double m = maximizeOverCone(into, D3(0, 0, 1), -1, dirs, budget, evaluations, &best);
+            if (m > truth.m) {
+                truth.m = m;
+                atM = t.p + 1e-3 * lend(D3(b.pMax) - D3(b.pMin)) * best;
+            }
+        }
+    }
+    // The product peaks near one of its factors' peaks, or between them: those are seeds too.
+    seeds.push_back(atG);
+    seeds.push_back(atM);
+    seeds.push_back(0.5 * (atG + atM));
+    D3 toM = atM - t.p;
+    if (c.minDist2 > 0 && dotd(toM, toM) > 0) {  // M's best direction where G saturates (at d <= minDist)
+        for (double f : {1.0, 0.3, 0.1, 0.01})
+            seeds.push_back(clampToBox(t.p + f * std::sqrt(double(c.minDist2)) * normd(toM), c.box));
+    }
+    truth.mg = maximizeOverBox([&](D3 y) { return t.mg(y); }, c.box, t.p, seeds, budget, evaluations);
+    return truth;
+}
+
+// Asserts (or, in a reference run, records) the tightness of one class of ratios against its threshold.
+void checkTightness(const std::string& key, Ratios& ratios, long minimum) {
+    const char* refPath = std::getenv("LC_TIGHTNESS_REFERENCE");
+    std::ofstream file;
+    if (refPath) {
+        file.open(refPath, std::ios::app);
+        ASSERT_TRUE(file) << "cannot write " << refPath;
+    }
+    std::ofstream* reference = refPath ? &file : nullptr;
+    long n = long(ratios.r.size());
+    EXPECT_GE(n, minimum) << key << ": too few configurations with a nonzero, finite truth";
+    if (n == 0) return;
+    double q[kLevelCount];
+    for (int i = 0; i < kLevelCount; ++i) q[i] = ratios.quantile(kLevels[i]);
+    std::printf("TIGHTNESS %s n=%ld median %.6g p90 %.6g\n", key.c_str(), n, q[0], q[kP90Index]);
+    if (reference) {
+        char line[64];
+        *reference << "{\"" << key << "\", " << n << ", {";
+        for (int i = 0; i < kLevelCount; ++i) {
+            if (std::isinf(q[i])) {
+                std::snprintf(line, sizeof line, "%sINFINITY", i ? ", " : "");
+            } else {
+                std::snprintf(line, sizeof line, "%s%.9g", i ? ", " : "", q[i]);
+            }
+            *reference << line;
+        }
+        *reference << "}},\n";
+        return;
+    }
+    const Threshold* t = findThreshold(key);
+    if (!t) {
+        ADD_FAILURE() << "no tightness threshold for " << key << " (measured median " << q[0] << ", p90 " << q[kP90Index]
+                      << ")";
+        return;
+    }
+    for (int k : {0, kP90Index}) {
+        double limit = thresholdFor(*t, kLevels[k], n);
+        if (std::isnan(limit)) {
+            ADD_FAILURE() << key << ": " << n << " ratios are too few for a threshold at level " << kLevels[k];
+            continue;
+        }
+        EXPECT_LE(q[k], limit) << key << ": the bound got looser at level " << kLevels[k] << " (n " << n
+                               << ", reference n " << t->n << ")";
+    }
+}
+
+double directionalTruth(const Config& c, const Material& mat, int* evaluations) {
+    D3 wo = normd(D3(c.wo));
+    std::vector<D3> seeds = c.dirs;
+    seeds.push_back(D3(c.dirCone.axis));
+    for (const D3& d : lobePeaks(mat.ref, wo)) seeds.push_back(d);
+    return maximizeOverCone([&](D3 w) { return refFCos(mat.ref, wo, w); }, D3(c.dirCone.axis),
+                            c.dirCone.cosHalfAngle, seeds, SearchBudget(), evaluations);
+}
+
+void runFamily(LightType type, const MaterialFamily& family, long perCase, uint64_t seed) {
+    if (std::getenv("LC_TIGHTNESS_REFERENCE"))
+        seed = hashValues(seed, 0x7265666572656e63ULL);  // other configurations than the test's
     const char* tname = lightTypeName(type);
     bool boxed = type != LightType::Directional;
-    std::vector<const char*> metricNames = boxed ? std::vector<const char*>{"G", "M", "Mlocal", "MG"}
-                                                 : std::vector<const char*>{"M"};
+    const std::vector<const char*>& names = metricNames(boxed);
     const int cases = int(family.cases.size()), kChunks = 8;
-    long perCase = configs / cases, perChunk = (perCase + kChunks - 1) / kChunks;
+    long perChunk = (perCase + kChunks - 1) / kChunks;
     perCase = perChunk * kChunks;
     // Chunks run on up to two threads (the machine is shared); assertions happen here, on the main thread.
     std::vector<ChunkResult> results(size_t(cases * kChunks));
@@ -299,43 +297,37 @@ void runFamily(LightType type, const MaterialFamily& family, int configs, uint64
     worker();
     for (std::thread& t : pool) t.join();
 
-    std::printf("%-12s %-10s %-12s %-7s %8s %9s %9s %9s %6s %5s\n", "light", "material", "case", "metric",
-                "regular", "median", "p90", "worst", "inf%", "viol");
+    std::printf("%-11s %-9s %-10s %-7s %8s %9s %9s %8s %8s %9s %9s %6s %5s %6s\n", "light", "material", "case",
+                "metric", "regular", "median", "p90", "degen", "d-median", "d-p90", "worst", "inf%", "viol",
+                "evals");
     for (int ci = 0; ci < cases; ++ci) {
-        std::vector<Metric> metrics(metricNames.size());
-        long worldAboveLocal = 0;
+        std::vector<Metric> metrics(names.size());
+        long worldAboveLocal = 0, evaluations = 0;
         for (int k = 0; k < kChunks; ++k) {
             const ChunkResult& cr = results[size_t(ci * kChunks + k)];
             for (size_t mi = 0; mi < metrics.size(); ++mi) metrics[mi].merge(cr.metrics[mi]);
             worldAboveLocal += cr.worldAboveLocal;
+            evaluations += cr.evaluations;
         }
         // The world-box bound works on a subset of the local box's directions (the exact parallelepiped inside
         // its bounding box), so it is never looser up to rounding, which can matter where a bound is steep.
         EXPECT_LE(worldAboveLocal, perCase / 1000) << family.cases[size_t(ci)];
         for (size_t mi = 0; mi < metrics.size(); ++mi) {
             Metric& m = metrics[mi];
-            double med = m.ratios.quantile(0.5), p90 = m.ratios.quantile(0.9);
-            std::string key = std::string(tname) + "/" + family.name + "/" + family.cases[size_t(ci)] + "/" +
-                              metricNames[mi];
-            std::printf("%-12s %-10s %-12s %-7s %8zu %9.4g %9.4g %9.4g %6.2f %5ld\n", tname, family.name,
-                        family.cases[size_t(ci)].c_str(), metricNames[mi], m.ratios.r.size(), med, p90, m.worst,
-                        100.0 * double(m.infinite) / double(std::max(1L, m.evaluated)), m.violations);
-            std::printf("TIGHTNESS %s %.6g %.6g\n", key.c_str(), med, p90);
-            ::testing::Test::RecordProperty(key + "/median", std::to_string(med));
-            ::testing::Test::RecordProperty(key + "/p90", std::to_string(p90));
+            std::string key = std::string(tname) + "/" + family.name + "/" + family.cases[size_t(ci)] + "/" + names[mi];
+            std::printf("%-11s %-9s %-10s %-7s %8zu %9.4g %9.4g %8zu %8.4g %9.4g %9.4g %6.2f %5ld %6.0f\n", tname,
+                        family.name, family.cases[size_t(ci)].c_str(), names[mi], m.regular.r.size(),
+                        m.regular.quantile(0.5), m.regular.quantile(0.9), m.degenerate.r.size(),
+                        m.degenerate.quantile(0.5), m.degenerate.quantile(0.9), m.worst,
+                        100.0 * double(m.infinite) / double(std::max(1L, m.evaluated)), m.violations,
+                        double(evaluations) / double(perCase));
             EXPECT_EQ(m.violations, 0) << key;
             for (const std::string& msg : m.messages) ADD_FAILURE() << key << ": " << msg;
-            // Enough regular configurations with a nonzero truth for the quantiles to mean something.
-            EXPECT_GT(m.ratios.r.size(), size_t(perCase) / 20) << key;
-            if (!checkThresholds) continue;
-            const Threshold* t = findThreshold(key);
-            if (!t) {
-                ADD_FAILURE() << "no tightness threshold for " << key << " (measured median " << med << ", p90 "
-                              << p90 << ")";
-                continue;
-            }
-            EXPECT_LE(med, t->median) << key << ": the bound got looser";
-            EXPECT_LE(p90, t->p90) << key << ": the bound got looser";
+            // Enough configurations with a nonzero, finite truth for the quantiles to mean something: 2.5% of the
+            // regular ones and of the degenerate ones (nearly index-matched transmission reaches only a narrow cone
+            // around -wo: 3.8% of its regular configurations).
+            checkTightness(key, m.regular, perCase / 50);
+            checkTightness(key + "/degenerate", m.degenerate, perCase / 200);
         }
     }
 }

@@ -1,9 +1,13 @@
-// A tiny ManyLightHost for unit tests: Lambertian or glossy-free shading points, and an optional occluding
-// half-plane, so cuts can be compared with the exact sum over all VPLs.
+// A tiny ManyLightHost for unit tests: Lambertian and glossy shading points (conductor, near-mirror, rough
+// dielectric, coated and anisotropic lobes, evaluated by the bound tests' independent reference), and an
+// optional occluding half-plane, so cuts can be compared with the exact sum over all VPLs.
 #pragma once
+
+#include <memory>
 
 #include "base/rng.h"
 #include "integrator/many_light_host.h"
+#include "tests/bounds/lobe_material.h"
 
 namespace lc::test {
 
@@ -24,6 +28,35 @@ struct LambertSurface final : SurfaceResponse {
     Vec3 woLocal() const override { return f.toLocal(wo); }
 };
 
+// A glossy surface: f |cos| from the reference lobes (tests/bounds/bound_test_util.h) times a tint <= 1, and
+// the lobe description the bounds take for the same lobes.
+struct LobeSurface final : SurfaceResponse {
+    Frame f;
+    Vec3 wo;
+    bt::Material material;
+    RGB tint;
+    LobeSurface(const Normal3& n, const Vec3& w, const bt::Material& m, const RGB& t)
+        : f(Frame::fromZ(n)), wo(w), material(m), tint(t) {}
+    RGB fCos(const Vec3& wi) const override {
+        double v = bt::refFCos(material.ref, bt::normd(bt::D3(f.toLocal(wo))), bt::normd(bt::D3(f.toLocal(wi))));
+        return tint * float(v);
+    }
+    const MaterialLobes& lobes() const override { return material.lobes; }
+    const Frame& frame() const override { return f; }
+    Vec3 woLocal() const override { return f.toLocal(wo); }
+};
+
+// The mock surfaces the cut tests run over.
+enum class MockMaterial { Lambert, Conductor, NearMirror, Anisotropic, Dielectric, Coated };
+constexpr int kMockMaterialCount = 6;
+inline const char* mockMaterialName(MockMaterial m) {
+    const char* names[] = {"lambert", "conductor", "nearmirror", "anisotropic", "dielectric", "coated"};
+    return names[int(m)];
+}
+inline bool isGlossy(MockMaterial m) { return m != MockMaterial::Lambert; }
+
+inline std::unique_ptr<SurfaceResponse> makeMockSurface(MockMaterial kind, const Normal3& n, const Vec3& wo);
+
 // A point in a participating medium: an isotropic phase function 1 / (4 pi) times an albedo, no normal.
 struct IsotropicMedium final : SurfaceResponse {
     Frame f = Frame::fromZ(Vec3(0, 0, 1));  // any orthonormal frame: nothing is bounded by a cosine
@@ -38,6 +71,26 @@ struct IsotropicMedium final : SurfaceResponse {
     const Frame& frame() const override { return f; }
     Vec3 woLocal() const override { return f.toLocal(wo); }
 };
+
+inline std::unique_ptr<SurfaceResponse> makeMockSurface(MockMaterial kind, const Normal3& n, const Vec3& wo) {
+    if (kind == MockMaterial::Lambert) return std::make_unique<LambertSurface>(n, RGB(0.7f, 0.5f, 0.3f), wo);
+    bt::Material m;
+    switch (kind) {
+        case MockMaterial::Conductor: m.addGGX(0.05, 0.05, 1, false, 1); break;
+        case MockMaterial::NearMirror: m.addGGX(1e-3, 1e-3, 1, false, 1); break;
+        case MockMaterial::Anisotropic: m.addGGX(0.05, 0.4, 1, false, 1); break;
+        case MockMaterial::Dielectric: {  // glass (IOR 1.5) seen from the side wo is on
+            double eta = dot(wo, n) >= 0 ? 1.5 : 1 / 1.5;
+            m.addGGX(0.2, 0.2, 1, false, 1);
+            m.addGGX(0.2, 0.2, 1 / (eta * eta), true, eta);
+            break;
+        }
+        default:  // a rough metal under a rougher clear coat
+            m.addCoatedGGX(0.05, 0.05, 0.4 / (1.5 * 1.5), 1.5);
+            m.addGGX(0.1, 0.1, 1, false, 1);
+    }
+    return std::make_unique<LobeSurface>(n, wo, m, RGB(0.9f, 0.7f, 0.5f));
+}
 
 // Visibility: a segment is blocked when it crosses the plane z = blockerZ inside |x| < blockerHalfWidth; with
 // fogSigma, the whole space is a homogeneous medium of that extinction per channel (transmittance exp(-sigma d)).

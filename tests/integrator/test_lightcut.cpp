@@ -42,9 +42,10 @@ RGB exactSum(const VPLSet& vpls, const ShadingPoint& sp, const ManyLightHost& ho
 }  // namespace
 
 // The cut's error is at most the sum of its nodes' bounds: estimate and truth of a cluster both lie in
-// [0, bound]. With shadows (a blocker) and without, over many shading points; with the adaptive shadow test
-// (representatives of small clusters get the cut's visibility ratio) as well, whose skipped leaves are counted
-// in the bound.
+// [0, bound]. With shadows (a blocker) and without, over many shading points of every mock material (Lambertian,
+// conductors, dielectric, coated); with the adaptive shadow test (representatives of small clusters get the
+// cut's visibility ratio) as well, whose skipped leaves are counted in the bound. tests/cuts/ checks the same
+// node by node.
 class LightcutBound : public ::testing::TestWithParam<float> {};
 
 TEST_P(LightcutBound, ErrorNeverExceedsTheCutsErrorBound) {
@@ -61,12 +62,14 @@ TEST_P(LightcutBound, ErrorNeverExceedsTheCutsErrorBound) {
     int checked = 0;
     for (int i = 0; i < 400; ++i) {
         Normal3 n = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, 1.f));
-        test::LambertSurface surf(n, RGB(0.7f, 0.5f, 0.3f), normalize(Vec3(0.2f, 0.1f, 1)));
+        Vec3 wo = normalize(Vec3(0.2f, 0.1f, 1));
+        std::unique_ptr<SurfaceResponse> surf =
+            test::makeMockSurface(test::MockMaterial(i % test::kMockMaterialCount), n, wo);
         ShadingPoint sp;
         sp.p = Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 0);
         sp.ng = sp.ns = n;
-        sp.wo = surf.wo;
-        sp.surface = &surf;
+        sp.wo = wo;
+        sp.surface = surf.get();
         CutStats st;
         RGB est = cuts.evaluate(sp, &st);
         RGB exact = exactSum(vpls, sp, host);

@@ -5,6 +5,7 @@
 // material bound was once unbounded: its cuts stopped at maxcutsize in arbitrary order, 22% mean error here).
 #include <functional>
 
+#include "occluder_scene.h"
 #include "render_test_util.h"
 
 using namespace lc;
@@ -237,39 +238,8 @@ TEST(LightcutsVsVPL, OcclusionCullingHoldsForTheHostsOffsetRayOrigins) {
 // The occluder scene with its square made of a 12x12 grid of quads: `welded` shares the grid's vertices between
 // its triangles, otherwise every triangle has its own three (no mesh neighbours, so no patches).
 static RenderResult renderGridOccluderScene(const std::string& integrator, bool welded) {
-    const int n = 12;
-    std::string points, indices;
-    auto corner = [&](int i, int j) {
-        return std::to_string(-0.7 + 1.4 * i / n) + " 1 " + std::to_string(-0.7 + 1.4 * j / n) + " ";
-    };
-    int next = 0;
-    if (welded)
-        for (int j = 0; j <= n; ++j)
-            for (int i = 0; i <= n; ++i) points += corner(i, j);
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
-            if (welded) {
-                indices += std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " +
-                           std::to_string(a) + " " + std::to_string(c) + " " + std::to_string(d) + " ";
-            } else {
-                points += corner(i, j) + corner(i + 1, j) + corner(i + 1, j + 1) + corner(i, j) +
-                          corner(i + 1, j + 1) + corner(i, j + 1);
-                for (int k = 0; k < 6; ++k) indices += std::to_string(next++) + " ";
-            }
-        }
-    std::string scene =
-        "Film \"rgb\" \"integer xresolution\" [32] \"integer yresolution\" [32]\n"
-        "LookAt 0 3 3  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" [50]\nWorldBegin\n"
-        "Material \"diffuse\" \"rgb reflectance\" [0.5 0.5 0.5]\n"
-        "Shape \"trianglemesh\" \"point3 P\" [-2 0 -2 2 0 -2 2 0 2 -2 0 2] \"integer indices\" [0 1 2 0 2 3]\n"
-        "Shape \"trianglemesh\" \"point3 P\" [-2 0 -2 2 0 -2 2 3 -2 -2 3 -2] \"integer indices\" [0 1 2 0 2 3]\n"
-        "Shape \"trianglemesh\" \"point3 P\" [" +
-        points + "] \"integer indices\" [" + indices +
-        "]\nAttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [40 40 40]\n"
-        "Shape \"trianglemesh\" \"point3 P\" [-0.2 2 -0.2 -0.2 2 0.2 0.2 2 0.2 0.2 2 -0.2] "
-        "\"integer indices\" [0 1 2 0 2 3]\nAttributeEnd\n";
-    return renderQuietly(*loadSceneFromString(scene, withIntegrator(integrator)));
+    return renderQuietly(*loadSceneFromString(test::occluderSceneText(test::gridBlockerParams(12, welded)),
+                                              withIntegrator(integrator)));
 }
 
 // Occluder patches: behind a blocker of small triangles, clusters that no single triangle hides are proven

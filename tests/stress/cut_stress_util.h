@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,36 +54,37 @@ inline VPLSet slabVPLs(size_t n, uint64_t seed, const std::function<float(size_t
     return s;
 }
 
-// A receiver: position, normal, direction toward the viewer (a Lambertian surface of the mock host).
+// A receiver: position, normal, direction toward the viewer, and its surface (mock_host.h).
 struct Receiver {
     Point3 p;
     Normal3 n;
     Vec3 wo;
+    MockMaterial material = MockMaterial::Lambert;
 };
 
-// A receiver as the cut sees it: a Lambertian surface and the shading point that points at it (so neither is
-// copied).
+// A receiver as the cut sees it: its surface and the shading point that points at it (so neither is copied).
 struct ReceiverShading {
-    LambertSurface surface;
+    std::unique_ptr<SurfaceResponse> surface;
     ShadingPoint sp;
-    explicit ReceiverShading(const Receiver& r) : surface(r.n, RGB(0.7f, 0.5f, 0.3f), r.wo) {
+    explicit ReceiverShading(const Receiver& r) : surface(makeMockSurface(r.material, r.n, r.wo)) {
         sp.p = r.p;
         sp.ng = sp.ns = r.n;
         sp.wo = r.wo;
-        sp.surface = &surface;
+        sp.surface = surface.get();
     }
     ReceiverShading(const ReceiverShading&) = delete;
     ReceiverShading& operator=(const ReceiverShading&) = delete;
 };
 
-// Receivers on the floor z = 0 under the slab, normals tilted up to ~45 degrees, wo on the normal's side.
+// Receivers on the floor z = 0 under the slab, normals tilted up to ~45 degrees, wo on the normal's side; their
+// surfaces cycle through the mock materials (Lambertian, conductor, near-mirror, anisotropic, dielectric, coated).
 inline std::vector<Receiver> floorReceivers(int count, uint64_t seed) {
     std::vector<Receiver> r;
     RNG rng(seed);
     for (int i = 0; i < count; ++i) {
         Normal3 n = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, 1.f));
         Vec3 wo = normalize(n + Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, 0.2f));
-        r.push_back({Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 0), n, wo});
+        r.push_back({Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 0), n, wo, MockMaterial(i % kMockMaterialCount)});
     }
     return r;
 }
