@@ -3,7 +3,7 @@
 # (or the patches given as arguments) to a copy of the sources, builds, runs the bound-level and cut-level test
 # executables, and prints one table row per mutation with the tests that failed, named as CTest lists them.
 # An unpatched run comes first: every test must pass there, so what fails afterwards fails for the mutation.
-#   scripts/mutation_check.sh                  all of tests/mutations/*.patch (~15 min on 2 cores)
+#   scripts/mutation_check.sh                  all of tests/mutations/*.patch (~25 min on 2 cores)
 #   scripts/mutation_check.sh tests/mutations/M1.patch
 # LC_TIGHTNESS_CONFIGS (default here 20000 per case) and LC_STRESS_LIGHTS (250000) keep a run short; the
 # tightness thresholds hold at any count (tests/bounds/tightness_thresholds.h).
@@ -20,8 +20,9 @@ command -v patch > /dev/null || {
     echo "mutation_check.sh needs patch (apt-get install patch)" >&2
     exit 1
 }
-# A copy of the sources with their times (so a second run rebuilds only what changed).
-rm -rf "$work/src"
+# A fresh copy of the sources and a fresh build: a build kept from an earlier run can hold objects newer than
+# a copied source that changed since (tar keeps the times), and would test stale code.
+rm -rf "$work/src" "$work/build"
 mkdir -p "$work/src"
 tar -C "$root" --exclude=./build --exclude=./.git -cf - . | tar -C "$work/src" -xf -
 cmake -S "$work/src" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLC_BUILD_TESTS=ON > /dev/null
@@ -52,11 +53,11 @@ echo "| mutation | bound-level tests that fail | cut-level tests that fail |"
 echo "|---|---|---|"
 for p in "${patches[@]}"; do
     name="$(basename "$p" .patch)"
-    (cd "$work/src" && patch -p1 -s < "$p")
+    (cd "$work/src" && patch -p1 -s --no-backup-if-mismatch < "$p")
     build
     bound="$(failing $bound_tests)"
     cut="$(failing $cut_tests)"
-    (cd "$work/src" && patch -p1 -R -s < "$p")
+    (cd "$work/src" && patch -p1 -R -s --no-backup-if-mismatch < "$p")
     echo "| $name | ${bound:-(none)} | ${cut:-(none)} |"
 done
 build
