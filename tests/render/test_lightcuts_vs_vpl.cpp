@@ -36,9 +36,12 @@ struct PixelAccuracy {
 };
 
 // Every pixel of lc differs from ref by at most its lightcuts.errorbound AOV (up to float rounding); returns the
-// mean relative error and the share of pixels within 2%, and records them.
+// mean relative error and the share of pixels within 2%, and records them. Only at 1 sample per pixel: a pixel's
+// colour is its samples' filter-weighted mean and an AOV their plain mean, so beyond one sample the AOV is not
+// what bounds the pixel's error (the filter-weighted mean of the samples' bounds is).
 static PixelAccuracy expectPixelsWithinTheirBounds(const RenderResult& lc, const RenderResult& ref,
                                                    const std::string& what) {
+    EXPECT_EQ(lc.stats.number("spp"), 1) << what << ": the per-pixel bound check holds at 1 spp only";
     int within = 0, total = 0, boundViolations = 0;
     double worst = 0, relSum = 0;
     for (int y = 0; y < lc.image.height; ++y)
