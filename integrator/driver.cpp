@@ -59,6 +59,8 @@ RGB ManyLightIntegrator::gather(const ManyLightHost& host, const CameraRay& ray,
         out->points[i].strength *= weight;
         out->points[i].pixel = pixel;
     }
+    out->samples++;
+    out->weightSum += weight;
     return emitted;
 }
 
@@ -111,9 +113,32 @@ ManyLightIntegrator::Counters ManyLightIntegrator::totals() const {
         t.clustersCulled += c.clustersCulled;
         t.patchProofs += c.patchProofs;
         t.cutSizeSum += c.cutSizeSum;
+        t.pixels += c.pixels;
+        t.gatherSplits += c.gatherSplits;
+        t.lightSplits += c.lightSplits;
         for (size_t i = 0; i < t.cutHistogram.size(); ++i) t.cutHistogram[i] += c.cutHistogram[i];
     }
     return t;
+}
+
+float ManyLightIntegrator::meanRadianceEstimate(const ManyLightHost& host, const LightcutEvaluator& evaluator) const {
+    double sum = 0;
+    int count = 0;
+    const int grid = 16;
+    GatherBuffer buffer;
+    for (int j = 0; j < grid; ++j)
+        for (int i = 0; i < grid; ++i) {
+            CameraRay r = host.cameraRay(Point2((i + 0.5f) / grid, (j + 0.5f) / grid));
+            buffer.clear();
+            host.findGatherPoints(r.o, r.d, Normal3(0, 0, 0), r.time, hashValues(i, j, 77), kMaxPointsPerRay,
+                                  &buffer);
+            for (const GatherPoint& g : buffer.points) {
+                CutStats st;
+                sum += (g.strength * evaluator.evaluate(g.sp, &st)).luminance();
+            }
+            ++count;
+        }
+    return count ? float(sum / count) : 0.f;
 }
 
 void ManyLightIntegrator::reportStats(StatsSink& out) const {
@@ -178,29 +203,8 @@ class LightcutsIntegrator final : public ManyLightIntegrator {
         // The absolute floor: minerror times the mean radiance of a coarse pass over the image (without a
         // floor), so that dark and shadowed points stop refining at an error nobody can see.
         evaluator_ = std::make_unique<LightcutEvaluator>(vpls_, forest_, host, settings_, 0.f);
-        absoluteFloor_ = settings_.minError * meanRadianceEstimate(host);
+        absoluteFloor_ = settings_.minError * meanRadianceEstimate(host, *evaluator_);
         evaluator_ = std::make_unique<LightcutEvaluator>(vpls_, forest_, host, settings_, absoluteFloor_);
-    }
-
-    // The mean radiance over a 16x16 grid of camera rays through the pixel centres of the grid's cells.
-    float meanRadianceEstimate(const ManyLightHost& host) const {
-        double sum = 0;
-        int count = 0;
-        const int grid = 16;
-        GatherBuffer buffer;
-        for (int j = 0; j < grid; ++j)
-            for (int i = 0; i < grid; ++i) {
-                CameraRay r = host.cameraRay(Point2((i + 0.5f) / grid, (j + 0.5f) / grid));
-                buffer.clear();
-                host.findGatherPoints(r.o, r.d, Normal3(0, 0, 0), r.time, hashValues(i, j, 77), kMaxPointsPerRay,
-                                      &buffer);
-                for (const GatherPoint& g : buffer.points) {
-                    CutStats st;
-                    sum += (g.strength * evaluator_->evaluate(g.sp, &st)).luminance();
-                }
-                ++count;
-            }
-        return count ? float(sum / count) : 0.f;
     }
 
     RGB shade(const ManyLightHost&, const ShadingPoint& sp, Counters& c, AovSink* aovs) const override {

@@ -15,6 +15,7 @@
 
 #include "integrator/lightcut.h"
 #include "integrator/many_light_host.h"
+#include "integrator/mdlc.h"
 #include "integrator/vpl_generator.h"
 
 namespace lc {
@@ -81,6 +82,7 @@ class ManyLightIntegrator {
     struct Counters {
         long long shadingPoints = 0, shadowRays = 0, shadowRaysSkipped = 0, nodesVisited = 0;
         long long cutSizeSum = 0, clustersCulled = 0, patchProofs = 0;
+        long long pixels = 0, gatherSplits = 0, lightSplits = 0;  // per-pixel methods (mdlc)
         std::vector<long long> cutHistogram = std::vector<long long>(12, 0);  // cut sizes by power of two
         char pad[64];
     };
@@ -89,6 +91,9 @@ class ManyLightIntegrator {
     virtual void preprocessMethod(const ManyLightHost& host) {}
     virtual void reportMethod(StatsSink& out, const Counters& total) const {}
     Counters totals() const;
+    // The mean radiance, per lightcuts, over a 16x16 grid of camera rays through the cells' centres: what the
+    // absolute error floors (minerror) are relative to.
+    float meanRadianceEstimate(const ManyLightHost& host, const LightcutEvaluator& evaluator) const;
 
     VPLSettings vplSettings_;
     VPLSet vpls_;
@@ -101,5 +106,9 @@ std::unique_ptr<ManyLightIntegrator> makeVPLIntegrator(const VPLSettings& vplSet
 // `lightcuts` (Walter et al. 2005).
 std::unique_ptr<ManyLightIntegrator> makeLightcutsIntegrator(const VPLSettings& vplSettings,
                                                              const LightcutSettings& settings);
+// `mdlc`: multidimensional lightcuts (Walter et al. 2006), one cut per pixel over its gather points; always
+// scope Pixel. mdlc_integrator.cpp.
+std::unique_ptr<ManyLightIntegrator> makeMdlcIntegrator(const VPLSettings& vplSettings,
+                                                        const MdlcSettings& settings);
 
 }  // namespace lc

@@ -62,9 +62,15 @@ class GatherBuffer {
     GatherBuffer() : arena(16 * 1024) {}
     std::vector<GatherPoint> points;
     ScratchBuffer arena;  // what is made here is never destroyed: trivially destructible, or not needing it
+    // The camera samples gathered into the buffer and the sum of their film weights (ManyLightIntegrator::gather
+    // counts them): per pixel, what turns the pixel's weighted sum into its value.
+    int samples = 0;
+    double weightSum = 0;
     void clear() {
         points.clear();
         arena.reset();
+        samples = 0;
+        weightSum = 0;
     }
 };
 

@@ -11,6 +11,8 @@ const std::vector<IntegratorInfo>& integratorRegistry() {
         {"volpath", "path tracing with participating media (homogeneous)", createVolPathIntegrator},
         {"vpl", "brute force over every virtual point light (the reference of lightcuts)", createVPLIntegrator},
         {"lightcuts", "lightcuts over virtual point lights (Walter et al. 2005)", createLightcutsIntegrator},
+        {"mdlc", "multidimensional lightcuts: one cut per pixel over its gather points (Walter et al. 2006)",
+         createMdlcIntegrator},
     };
     return registry;
 }

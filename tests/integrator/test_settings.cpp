@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "integrator/lightcut.h"
+#include "integrator/mdlc.h"
 #include "integrator/vpl_generator.h"
 
 using namespace lc;
@@ -18,11 +19,11 @@ std::string trim(const std::string& s) {
     return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-// The rows of docs/lightcuts.md's "| parameter | type | default | meaning |" tables, by name: {type, default}
-// with the backticks of code spans dropped.
-std::map<std::string, std::pair<std::string, std::string>> documentedParameters() {
-    std::ifstream in(std::string(LC_SOURCE_DIR) + "/docs/lightcuts.md");
-    EXPECT_TRUE(in) << "docs/lightcuts.md not found";
+// The rows of a document's "| parameter | type | default | meaning |" tables (docs/lightcuts.md, docs/mdlc.md),
+// by name: {type, default} with the backticks of code spans dropped.
+std::map<std::string, std::pair<std::string, std::string>> documentedParameters(const std::string& doc) {
+    std::ifstream in(std::string(LC_SOURCE_DIR) + "/" + doc);
+    EXPECT_TRUE(in) << doc << " not found";
     std::map<std::string, std::pair<std::string, std::string>> rows;
     std::string line;
     bool inTable = false;
@@ -50,18 +51,25 @@ std::map<std::string, std::pair<std::string, std::string>> documentedParameters(
 
 }  // namespace
 
-TEST(Settings, DocumentationTablesMatchTheSettings) {
-    auto documented = documentedParameters();
-    std::vector<ParameterRow> rows = parameterTable<VPLSettings>();
-    for (const ParameterRow& r : parameterTable<LightcutSettings>()) rows.push_back(r);
+// Every parameter of `rows` is documented in `doc` with its type and default, and nothing else is.
+void expectDocumented(const std::string& doc, const std::vector<ParameterRow>& rows) {
+    auto documented = documentedParameters(doc);
     for (const ParameterRow& r : rows) {
         auto it = documented.find(r.name);
-        ASSERT_NE(it, documented.end()) << r.name << " is not in docs/lightcuts.md";
+        ASSERT_NE(it, documented.end()) << r.name << " is not in " << doc;
         EXPECT_EQ(it->second.first, r.type) << r.name;
         EXPECT_EQ(it->second.second, r.defaultText) << r.name;
         documented.erase(it);
     }
-    for (const auto& [name, row] : documented) ADD_FAILURE() << name << " is documented but no setting reads it";
+    for (const auto& [name, row] : documented) ADD_FAILURE() << name << " is documented in " << doc << " but no setting reads it";
+}
+
+TEST(Settings, DocumentationTablesMatchTheSettings) {
+    std::vector<ParameterRow> rows = parameterTable<VPLSettings>();
+    for (const ParameterRow& r : parameterTable<LightcutSettings>()) rows.push_back(r);
+    expectDocumented("docs/lightcuts.md", rows);
+    // mdlc's own parameters (its VPL parameters are those of docs/lightcuts.md).
+    expectDocumented("docs/mdlc.md", parameterTable<MdlcSettings>());
 }
 
 TEST(Settings, DefaultsAreTheStructsInitialValues) {
@@ -71,6 +79,10 @@ TEST(Settings, DefaultsAreTheStructsInitialValues) {
               "vplseed adaptiveshadow 0 occlusionculling true penumbrascale 0.25 estimatelevels 1");
     EXPECT_FALSE(VPLSettings{}.validate());
     EXPECT_FALSE(LightcutSettings{}.validate());
+    EXPECT_EQ(settingsText(MdlcSettings{}),
+              "maxerror 0.004 maxcutsize 4000 minerror 0.0001 cuberesolution 4 splitrule largerangle "
+              "gatherrepresentative perlight treebuilder bottomup representative central");
+    EXPECT_FALSE(MdlcSettings{}.validate());
     EXPECT_EQ(LightcutSettings{}.treeSeedOr(12), 12u);
 }
 
@@ -92,4 +104,10 @@ TEST(Settings, ValidateNamesTheParameterAtFault) {
     EXPECT_EQ(faultOf(l), "");
     l.estimateLevels = 3;
     EXPECT_EQ(faultOf(l), "estimatelevels");
+    MdlcSettings m;
+    m.cubeResolution = 65;
+    EXPECT_EQ(faultOf(m), "cuberesolution");
+    m = MdlcSettings{};
+    m.maxError = std::nanf("");
+    EXPECT_EQ(faultOf(m), "maxerror");
 }

@@ -427,4 +427,13 @@ std::unique_ptr<Integrator> createLightcutsIntegrator(const ParameterDictionary&
     return std::make_unique<ManyLightPixelIntegrator>(scene, makeLightcutsIntegrator(vs, ls));
 }
 
+std::unique_ptr<Integrator> createMdlcIntegrator(const ParameterDictionary& params, const Scene& scene) {
+    VPLSettings vs = readSettings<VPLSettings>(params);
+    if (params.has("gatherscope") && vs.gatherScope != GatherScope::Pixel)
+        errorAt(params.locationOf("gatherscope"),
+                "\"gatherscope\" of mdlc can only be \"pixel\": its cut spans a pixel's gather points");
+    MdlcSettings ms = readSettings<MdlcSettings>(params);
+    return std::make_unique<ManyLightPixelIntegrator>(scene, makeMdlcIntegrator(vs, ms));
+}
+
 }  // namespace lc

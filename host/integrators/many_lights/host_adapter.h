@@ -111,5 +111,7 @@ S readSettings(const ParameterDictionary& params) {
 // (Walter et al. 2005) for the host's registry (integrators/registry.cpp). Parameters: docs/lightcuts.md.
 std::unique_ptr<Integrator> createVPLIntegrator(const ParameterDictionary& params, const Scene& scene);
 std::unique_ptr<Integrator> createLightcutsIntegrator(const ParameterDictionary& params, const Scene& scene);
+// Integrator "mdlc" (Walter et al. 2006): per pixel only, so "gatherscope" may only say "pixel".
+std::unique_ptr<Integrator> createMdlcIntegrator(const ParameterDictionary& params, const Scene& scene);
 
 }  // namespace lc

@@ -1,0 +1,243 @@
+// Multidimensional lightcuts on the mock host (integrator/mdlc.h): the gather tree's invariants, every pair's
+// bound above the exact sum over its gather points and lights, the cut refined to its leaves equal to the brute
+// force over the same gather points, and at the default maxerror an error within the cut's bound.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "integrator/mdlc.h"
+#include "integrator/vpl_generator.h"
+#include "mock_host.h"
+
+using namespace lc;
+
+namespace {
+
+// Lights of every kind on a slab above the receivers (as test_lightcut.cpp), facing down.
+VPLSet slabVPLs(size_t n, uint64_t seed) {
+    VPLSet s;
+    s.minDist2 = 1e-4f;
+    s.sceneRadius = 10;
+    RNG rng(seed);
+    for (size_t i = 0; i < n; ++i) {
+        VPL v;
+        int k = int(i % 10);
+        v.kind = k < 6 ? VPLKind::Oriented : (k < 8 ? VPLKind::Omni : (k < 9 ? VPLKind::Spot : VPLKind::Directional));
+        v.p = Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 1 + 2 * rng.uniform());
+        v.n = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, -1));
+        v.intensity = RGB(0.5f + rng.uniform(), 0.5f + rng.uniform(), 0.5f + rng.uniform()) / float(n);
+        if (v.kind == VPLKind::Spot) {
+            v.cosFalloffEnd = std::cos(radians(40));
+            v.cosFalloffStart = std::cos(radians(30));
+        }
+        s.lights.push_back(v);
+    }
+    return s;
+}
+
+// One pixel's gather points: `n` points in a square of side `size` around `centre` on (or near) the floor, with
+// normals spread by `tilt` around +z, of one mock material each (cycling when `material` is -1), strengths of a
+// filter weight and a tint.
+struct PixelPoints {
+    std::vector<GatherPoint> points;
+    std::vector<std::unique_ptr<SurfaceResponse>> surfaces;
+    double weightSum = 0;
+};
+PixelPoints pixelPoints(int n, Point3 centre, float size, float tilt, int material, uint64_t seed) {
+    PixelPoints px;
+    RNG rng(seed);
+    for (int i = 0; i < n; ++i) {
+        Normal3 nrm = normalize(Vec3(tilt * (rng.uniform() - 0.5f), tilt * (rng.uniform() - 0.5f), 1.f));
+        Vec3 wo = normalize(Vec3(0.3f * (rng.uniform() - 0.5f) + 0.2f, 0.1f, 1));
+        int m = material >= 0 ? material : i % test::kMockMaterialCount;
+        px.surfaces.push_back(test::makeMockSurface(test::MockMaterial(m), nrm, wo));
+        GatherPoint g;
+        g.sp.p = centre + Vec3(size * (rng.uniform() - 0.5f), size * (rng.uniform() - 0.5f),
+                               0.2f * size * (rng.uniform() - 0.5f));
+        g.sp.ng = g.sp.ns = nrm;
+        g.sp.wo = wo;
+        g.sp.surface = px.surfaces.back().get();
+        float w = 0.5f + rng.uniform();
+        g.strength = RGB(w * (0.6f + 0.4f * rng.uniform()), w, w * (0.6f + 0.4f * rng.uniform())) / float(n);
+        g.pixel = 0;
+        px.weightSum += w / n;
+        px.points.push_back(g);
+    }
+    return px;
+}
+
+RGB bruteForce(const VPLSet& vpls, const std::vector<GatherPoint>& points, const ManyLightHost& host) {
+    RGB L(0.f);
+    for (const GatherPoint& g : points)
+        for (const VPL& v : vpls.lights) L += g.strength * vplUnshadowed(v, g.sp, vpls.minDist2) * vplTransmittance(v, g.sp, host);
+    return L;
+}
+
+// The leaves (points or lights) under a tree reference.
+template <class Tree, class Node>
+void leavesOf(const Tree& t, uint32_t ref, std::vector<uint32_t>* out, const Node& (Tree::*node)(uint32_t) const) {
+    if (isLeaf(ref)) {
+        out->push_back(leafLight(ref));
+        return;
+    }
+    leavesOf(t, (t.*node)(ref).child[0], out, node);
+    leavesOf(t, (t.*node)(ref).child[1], out, node);
+}
+
+// Up to `nodes` inner nodes of a tree and up to `leaves` of its leaves, as references.
+template <class Tree, class Node>
+std::vector<uint32_t> someRefs(const Tree& t, size_t nodes, size_t leaves,
+                               const Node& (Tree::*node)(uint32_t) const) {
+    std::vector<uint32_t> refs, all;
+    for (uint32_t i = 0; i < uint32_t(std::min(nodes, t.nodeCount())); ++i) refs.push_back(i);
+    leavesOf(t, t.root(), &all, node);
+    for (size_t i = 0; i < std::min(leaves, all.size()); ++i) refs.push_back(makeLeafRef(all[i * all.size() / leaves]));
+    return refs;
+}
+
+}  // namespace
+
+TEST(GatherTree, HoldsEveryPointOnceWithMapsAboveTheirPoints) {
+    CubeMapGeometry cube(4);
+    for (int n : {1, 2, 3, 17, 64}) {
+        PixelPoints px = pixelPoints(n, Point3(0.f), 0.3f, 0.8f, -1, uint64_t(n));
+        px.points[0].strength = RGB(0.f);  // dropped: adds nothing
+        GatherTree tree;
+        tree.build(px.points, &cube, 2.5f, 7);
+        EXPECT_EQ(tree.leafCount(), size_t(n - 1));
+        EXPECT_EQ(tree.validate(), "") << n << " points";
+        if (n > 2) {
+            EXPECT_EQ(tree.nodeCount(), size_t(n - 2));
+        }
+    }
+}
+
+// Every pair of a gather-tree node (or point) and a light-tree node (or light) is bounded by pairErrorBound (or,
+// for a single point, lightcuts' per-point bound): the exact unshadowed sum over its points and lights, in
+// luminance, never exceeds it. Over pixels of every mock material, mixed and alone, tilted normals, and pixels
+// whose box reaches into the light slab.
+TEST(PairBound, DominatesTheExactSumOfEveryPair) {
+    VPLSet vpls = slabVPLs(400, 3);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 1, RepresentativeChoice::Central);
+    CubeMapGeometry cube(4);
+    int checked = 0, violations = 0;
+    for (int pixel = 0; pixel < 14; ++pixel) {
+        int material = pixel < test::kMockMaterialCount ? pixel : -1;
+        float size = pixel == 13 ? 3.f : 0.2f + 0.1f * float(pixel % 3);
+        Point3 centre(0.3f * float(pixel % 5) - 0.6f, 0.2f, pixel == 13 ? 1.5f : 0.f);
+        PixelPoints px = pixelPoints(24, centre, size, pixel % 2 ? 1.5f : 0.3f, material, uint64_t(100 + pixel));
+        GatherTree tree;
+        tree.build(px.points, &cube, 2.5f, 9);
+        std::vector<uint32_t> gatherRefs = someRefs(tree, tree.nodeCount(), 4, &GatherTree::node);
+        for (int k = 0; k < kVPLKindCount; ++k) {
+            const LightTree& lt = forest.trees[size_t(k)];
+            std::vector<uint32_t> lightRefs = someRefs(lt, 60, 4, &LightTree::node);
+            for (uint32_t g : gatherRefs)
+                for (uint32_t l : lightRefs) {
+                    std::vector<uint32_t> pts, lights;
+                    leavesOf(tree, g, &pts, &GatherTree::node);
+                    leavesOf(lt, l, &lights, &LightTree::node);
+                    double exact = 0;
+                    for (uint32_t p : pts)
+                        for (uint32_t i : lights)
+                            exact += (px.points[p].strength *
+                                      vplUnshadowed(vpls.lights[i], px.points[p].sp, vpls.minDist2))
+                                         .luminance();
+                    ClusterInfo info = lt.info(l, vpls);
+                    float bound;
+                    if (isLeaf(g)) {
+                        info.intensity = info.intensity * px.points[leafLight(g)].strength;
+                        bound = clusterErrorBound(info, VPLKind(k), px.points[leafLight(g)].sp, vpls.minDist2);
+                    } else {
+                        bound = pairErrorBound(tree.box(g), tree.strength(g), tree.texels(g), cube, info,
+                                               VPLKind(k), vpls.minDist2);
+                    }
+                    ++checked;
+                    if (!(exact <= bound * (1 + 1e-4) + 1e-12)) {
+                        if (++violations <= 5)
+                            ADD_FAILURE() << "pixel " << pixel << " kind " << k << " gather " << g << " light " << l
+                                          << ": exact " << exact << " > bound " << bound;
+                    }
+                }
+        }
+    }
+    EXPECT_GT(checked, 10000);
+    EXPECT_EQ(violations, 0);
+}
+
+// Drawn per key, a cluster's representative falls on each point in proportion to its strength (luminance), and
+// the child that holds its parent's draw draws the same point.
+TEST(GatherTree, PerKeyRepresentativesFollowStrength) {
+    PixelPoints px = pixelPoints(8, Point3(0.f), 0.3f, 0.5f, 0, 4);
+    for (int i = 0; i < 8; ++i) px.points[size_t(i)].strength = RGB(float(i + 1));
+    GatherTree tree;
+    tree.build(px.points, nullptr, 2.5f, 3);
+    const int draws = 80000;
+    std::vector<int> count(8, 0);
+    int consistent = 0;
+    for (int k = 0; k < draws; ++k) {
+        uint64_t key = hashValues(uint64_t(k), 99);
+        uint32_t rep = tree.representativeFor(tree.root(), key);
+        count[rep]++;
+        const GatherTreeNode& root = tree.node(tree.root());
+        consistent += tree.representativeFor(root.child[tree.drawnChild(tree.root(), key)], key) == rep;
+    }
+    EXPECT_EQ(consistent, draws);
+    for (int i = 0; i < 8; ++i) {
+        double expected = draws * (i + 1) / 36.0, sigma = std::sqrt(expected);
+        EXPECT_NEAR(count[size_t(i)], expected, 5 * sigma) << "point " << i;
+    }
+}
+
+namespace {
+struct CutCase {
+    GatherRepresentative representative;
+    SplitRule rule;
+};
+class ProductCutCase : public ::testing::TestWithParam<CutCase> {};
+}  // namespace
+
+// Refined to its leaves the product cut is the brute force over the same gather points (every mock material, a
+// blocker and homogeneous fog: transmittances in (0, 1)); at the default maxerror each pixel's error stays within
+// the sum of its cut's bounds, and the cut is far smaller than points x lights.
+TEST_P(ProductCutCase, ZeroToleranceIsBruteForceAndErrorsStayWithinTheBound) {
+    VPLSet vpls = slabVPLs(600, 9);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 3, RepresentativeChoice::Central);
+    test::MockHost host;
+    host.blockerZ = 0.7f;
+    host.blockerHalfWidth = 0.4f;
+    host.fogSigma = RGB(0.05f, 0.1f, 0.2f);
+    MdlcSettings exact;
+    exact.gatherRepresentative = GetParam().representative;
+    exact.splitRule = GetParam().rule;
+    exact.maxError = 1e-9f;
+    exact.maxCutSize = 100000000;
+    MdlcSettings normal = exact;
+    normal.maxError = MdlcSettings{}.maxError;
+    normal.maxCutSize = MdlcSettings{}.maxCutSize;
+    ProductCutEvaluator exactCut(vpls, forest, host, exact, 0.f), normalCut(vpls, forest, host, normal, 0.f);
+    double pairsSum = 0;
+    for (int pixel = 0; pixel < 12; ++pixel) {
+        PixelPoints px = pixelPoints(pixel < 6 ? 16 : 48, Point3(0.25f * float(pixel % 6) - 0.6f, 0.1f, 0.f),
+                                     0.15f, pixel % 2 ? 1.2f : 0.2f, pixel < 6 ? pixel : -1, uint64_t(pixel));
+        RGB truth = bruteForce(vpls, px.points, host);
+        PairCutStats st;
+        RGB est = exactCut.evaluate(px.points, px.weightSum, uint64_t(pixel), &st);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(est[c], truth[c], 1e-4f * truth[c] + 1e-9f) << "pixel " << pixel;
+        EXPECT_LT(st.errorBound, 1e-6f * truth.luminance());
+        est = normalCut.evaluate(px.points, px.weightSum, uint64_t(pixel), &st);
+        EXPECT_LE(std::abs(est.luminance() - truth.luminance()), st.errorBound * 1.001f + 1e-7f) << "pixel " << pixel;
+        EXPECT_EQ(st.gatherPoints, int(px.points.size()));
+        EXPECT_GT(st.gatherSplits + st.lightSplits, 0);
+        EXPECT_LE(st.pairs, normal.maxCutSize);
+        pairsSum += st.pairs;
+    }
+    EXPECT_LT(pairsSum / 12, 0.25 * 600 * 32);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RepresentativesAndRules, ProductCutCase,
+    ::testing::Values(CutCase{GatherRepresentative::PerLight, SplitRule::LargerExtent},
+                      CutCase{GatherRepresentative::Fixed, SplitRule::LargerBox},
+                      CutCase{GatherRepresentative::PerLight, SplitRule::Alternate},
+                      CutCase{GatherRepresentative::PerLight, SplitRule::SmallerBound}));

@@ -1,0 +1,114 @@
+// Integrator "mdlc" in the bundled host: refined to its leaves it renders what vpl renders over the same gather
+// points (gatherscope pixel: the same camera samples, seeds and film weights); at its defaults nearly every pixel
+// is within 2% of that brute force and none is outside its error-bound AOV; bad parameters are errors at their
+// line.
+#include <cmath>
+
+#include "host/integrators/integrator.h"
+#include "render_test_util.h"
+
+using namespace lc;
+
+namespace {
+
+RenderResult renderCornell(const std::string& integrator, int spp, int resolution) {
+    SceneOverrides ov;
+    ov.spp = spp;
+    ov.xResolution = ov.yResolution = resolution;
+    ov.integrator = parseIntegratorSpec(integrator);
+    std::string scene = test::cornellBoxText();
+    scene.insert(scene.find("WorldBegin"), "PixelFilter \"gaussian\"\n");  // weights that differ between samples
+    RenderOptions opt;
+    opt.quiet = true;
+    opt.nThreads = 2;
+    return renderScene(*loadSceneFromString(scene, ov, "scenes/cornell-box"), opt);
+}
+
+float luminanceAt(const Image& img, int x, int y) {
+    return RGB(img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)).luminance();
+}
+
+int channelOf(const Image& img, const std::string& name) {
+    for (int c = 0; c < img.channels(); ++c)
+        if (img.channelNames[size_t(c)] == name) return c;
+    ADD_FAILURE() << "no channel " << name;
+    return 0;
+}
+
+}  // namespace
+
+TEST(MdlcRender, RefinedToTheLeavesItIsVplAtTheSameGatherPoints) {
+    RenderResult vpl = renderCornell("vpl \"integer vpls\" [1500] \"string gatherscope\" \"pixel\"", 4, 20);
+    RenderResult mdlc = renderCornell(
+        "mdlc \"integer vpls\" [1500] \"float maxerror\" [1e-7] \"integer maxcutsize\" [100000000] "
+        "\"float minerror\" [0]",
+        4, 20);
+    ASSERT_GT(test::meanRGB(vpl.image).luminance(), 0.01f);
+    double worst = 0;
+    for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 20; ++x)
+            for (int c = 0; c < 3; ++c) {
+                double a = vpl.image.at(x, y, c), b = mdlc.image.at(x, y, c);
+                worst = std::max(worst, std::abs(a - b) / std::max({a, b, 1e-6}));
+            }
+    EXPECT_LT(worst, 1e-4);
+    EXPECT_EQ(vpl.stats.number("shading_points"), mdlc.stats.number("shading_points"));
+    EXPECT_EQ(mdlc.stats.number("gather_points_per_pixel") * 400, mdlc.stats.number("shading_points"));
+}
+
+// At the defaults (with fewer VPLs, so the brute force stays quick), on the Cornell box at 16 samples per pixel.
+TEST(MdlcRender, DefaultsStayWithinTwoPercentOfVplAndWithinTheErrorBound) {
+    RenderResult vpl = renderCornell("vpl \"integer vpls\" [4000] \"string gatherscope\" \"pixel\"", 16, 32);
+    RenderResult mdlc = renderCornell("mdlc \"integer vpls\" [4000]", 16, 32);
+    const int bound = channelOf(mdlc.image, "mdlc.errorbound"), pairs = channelOf(mdlc.image, "mdlc.pairs");
+    const int gathered = channelOf(mdlc.image, "mdlc.gatherpoints");
+    double mean = test::meanRGB(vpl.image).luminance();
+    int within = 0, outsideBound = 0;
+    double gatheredSum = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+            float a = luminanceAt(mdlc.image, x, y), b = luminanceAt(vpl.image, x, y);
+            within += std::abs(a - b) <= 0.02 * std::max(double(b), 1e-3 * mean);
+            // The AOV bounds the pixel's error; 1e-5 relative for the film's float sums.
+            outsideBound += std::abs(a - b) > mdlc.image.at(x, y, bound) + 1e-5f * std::max(a, b);
+            EXPECT_GE(mdlc.image.at(x, y, pairs), 1.f);
+            gatheredSum += mdlc.image.at(x, y, gathered);
+        }
+    // 16 camera samples, about one gather point each (those that see the light directly have none).
+    EXPECT_GT(gatheredSum / (32 * 32), 15.0);
+    EXPECT_LE(gatheredSum / (32 * 32), 16.0);
+    EXPECT_GE(within, int(0.99 * 32 * 32));
+    EXPECT_EQ(outsideBound, 0);
+    // Far fewer pairs and rays than the brute force's point x light products.
+    EXPECT_LT(mdlc.stats.number("mean_pairs_per_pixel"), 2000);
+    EXPECT_LT(mdlc.stats.number("shadow_rays"), 0.05 * vpl.stats.number("shadow_rays"));
+    EXPECT_GT(mdlc.stats.number("gather_split_share"), 0.05);
+}
+
+// The error of creating the integrator of `directive` (an Integrator line) on a small scene; fails the test if
+// it is created.
+SceneError integratorError(const std::string& directive) {
+    const char* header = "Film \"rgb\" \"integer xresolution\" [8] \"integer yresolution\" [8]\n"
+                         "Camera \"perspective\"\nWorldBegin\n";
+    auto scene = loadSceneFromString(directive + header, SceneOverrides{});
+    try {
+        createIntegrator(scene->integrator, *scene);
+    } catch (const SceneError& e) {
+        return e;
+    }
+    ADD_FAILURE() << "expected an error for " << directive;
+    return SceneError(FileLoc{}, "");
+}
+
+TEST(MdlcRender, BadParametersAreErrorsAtTheirLine) {
+    SceneError e = integratorError("Integrator \"mdlc\"\n  \"string gatherscope\" \"sample\"\n");
+    EXPECT_NE(e.message().find("gatherscope"), std::string::npos) << e.message();
+    EXPECT_EQ(e.location().line, 2);
+    e = integratorError("Integrator \"mdlc\" \"integer cuberesolution\" [0]\n");
+    EXPECT_NE(e.message().find("cuberesolution"), std::string::npos) << e.message();
+    EXPECT_EQ(e.location().line, 1);
+    e = integratorError("Integrator \"mdlc\" \"string splitrule\" \"widest\"\n");
+    EXPECT_NE(e.message().find("largerbox"), std::string::npos) << e.message();
+    e = integratorError("Integrator \"mdlc\" \"float penumbrascale\" [0.5]\n");  // a lightcuts parameter
+    EXPECT_NE(e.message().find("penumbrascale"), std::string::npos) << e.message();
+}
