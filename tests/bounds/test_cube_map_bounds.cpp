@@ -4,7 +4,9 @@
 // tests/bounds/true_maximum.h (not against samples). The Lambertian closed form agrees with materialBound.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "base/rng.h"
@@ -125,7 +127,9 @@ TEST(CubeMap, LookupsCoverEveryDirectionOfTheSet) {
             texels[size_t(u)] = 1.f;
             bool boxRead = cube.boundOverVectors(texels.data(), box) > 0;
             bool coneRead = cube.boundOverCone(texels.data(), narrow) > 0;
-            if (u == t) EXPECT_TRUE(boxRead && coneRead) << "texel " << t;
+            if (u == t) {
+                EXPECT_TRUE(boxRead && coneRead) << "texel " << t;
+            }
             boxReads += boxRead, coneReads += coneRead;
         }
         EXPECT_EQ(boxReads, 1) << "texel " << t;
@@ -144,6 +148,7 @@ TEST(CubeMap, LookupsCoverEveryDirectionOfTheSet) {
 TEST(CubeMap, FilledTexelsBoundTheirLobesOverTheirCones) {
     RNG rng(23);
     int violations = 0, texelsChecked = 0, evaluations = 0;
+    std::vector<double> ratios[6];  // texel / searched maximum, per lobe family
     bt::SearchBudget budget;
     budget.starts = 2;
     for (int config = 0; config < 48; ++config) {
@@ -176,6 +181,7 @@ TEST(CubeMap, FilledTexelsBoundTheirLobesOverTheirCones) {
             seeds.push_back(bt::D3(c.axis));
             double truth = bt::maximizeOverCone(f, bt::D3(c.axis), c.cosHalfAngle, seeds, budget, &evaluations);
             ++texelsChecked;
+            if (truth > 1e-6) ratios[config % 6].push_back(double(texels[size_t(t)]) / truth);
             if (!(truth <= double(texels[size_t(t)]) * (1 + 1e-5) + 1e-9) && ++violations <= 5)
                 ADD_FAILURE() << "config " << config << " texel " << t << ": max " << truth << " > "
                               << texels[size_t(t)];
@@ -183,6 +189,21 @@ TEST(CubeMap, FilledTexelsBoundTheirLobesOverTheirCones) {
     }
     EXPECT_EQ(violations, 0);
     EXPECT_GT(texelsChecked, 2000);
+    // Tightness, texel over the searched maximum of its cone, per family (Lambertian, rough GGX, near-mirror,
+    // anisotropic + diffuse, rough glass, coated): the limits are the measured medians and 90th percentiles
+    // (1 / 1 / 1.04 / 1.29 / 1.26 / 2.5 / 1.03 / 1.89 / 1.16 / 2.65 / 1.17 / 1.77) with a quarter of slack, so a
+    // looser fill fails (tests/mutations/M8).
+    const double medianLimit[6] = {1.001, 1.3, 1.6, 1.3, 1.45, 1.45};
+    const double p90Limit[6] = {1.001, 1.6, 3.1, 2.4, 3.3, 2.2};
+    for (int f = 0; f < 6; ++f) {
+        std::sort(ratios[f].begin(), ratios[f].end());
+        ASSERT_GT(ratios[f].size(), 100u) << "family " << f;
+        double median = ratios[f][ratios[f].size() / 2], p90 = ratios[f][ratios[f].size() * 9 / 10];
+        printf("TIGHTNESS cube texel / max family %d: median %.3g p90 %.3g (%zu)\n", f, median, p90,
+               ratios[f].size());
+        EXPECT_LE(median, medianLimit[f]) << "family " << f;
+        EXPECT_LE(p90, p90Limit[f]) << "family " << f;
+    }
 }
 
 // The Lambertian closed form of fillFromLobes is materialBound's own diffuse terms: never below the generic bound

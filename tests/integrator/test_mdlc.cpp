@@ -3,6 +3,8 @@
 // force over the same gather points, and at the default maxerror an error within the cut's bound.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <memory>
 
 #include "integrator/mdlc.h"
@@ -121,6 +123,7 @@ TEST(PairBound, DominatesTheExactSumOfEveryPair) {
     LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 1, RepresentativeChoice::Central);
     CubeMapGeometry cube(4);
     int checked = 0, violations = 0;
+    std::vector<double> pointRatios, clusterRatios;  // bound / exact sum, for a gather point or cluster
     for (int pixel = 0; pixel < 14; ++pixel) {
         int material = pixel < test::kMockMaterialCount ? pixel : -1;
         float size = pixel == 13 ? 3.f : 0.2f + 0.1f * float(pixel % 3);
@@ -153,6 +156,7 @@ TEST(PairBound, DominatesTheExactSumOfEveryPair) {
                                                VPLKind(k), vpls.minDist2);
                     }
                     ++checked;
+                    if (exact > 1e-9 && std::isfinite(bound)) (isLeaf(g) ? pointRatios : clusterRatios).push_back(bound / exact);
                     if (!(exact <= bound * (1 + 1e-4) + 1e-12)) {
                         if (++violations <= 5)
                             ADD_FAILURE() << "pixel " << pixel << " kind " << k << " gather " << g << " light " << l
@@ -163,6 +167,18 @@ TEST(PairBound, DominatesTheExactSumOfEveryPair) {
     }
     EXPECT_GT(checked, 10000);
     EXPECT_EQ(violations, 0);
+    auto quantile = [](std::vector<double> v, double q) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[size_t(q * double(v.size() - 1))];
+    };
+    printf("TIGHTNESS pair bound / exact: points median %.3g p90 %.3g (%zu), clusters median %.3g p90 %.3g (%zu)\n",
+           quantile(pointRatios, 0.5), quantile(pointRatios, 0.9), pointRatios.size(), quantile(clusterRatios, 0.5),
+           quantile(clusterRatios, 0.9), clusterRatios.size());
+    // Tightness against the exact sums (the pairs mix every light kind and cone, so many sums are far below any
+    // box bound): measured medians 2.28 (one point) and 38.3 (clusters), limits with a quarter of slack, so a
+    // looser pair bound fails (tests/mutations/M10).
+    EXPECT_LE(quantile(pointRatios, 0.5), 2.9);
+    EXPECT_LE(quantile(clusterRatios, 0.5), 48);
 }
 
 // Drawn per key, a cluster's representative falls on each point in proportion to its strength (luminance), and
