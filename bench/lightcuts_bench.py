@@ -77,8 +77,9 @@ def venv_python():
     return VENV_DIR / "bin" / "python"
 
 
-def ensure_venv_and_reexec():
-    """Creates bench/.venv if needed, installs requirements-lightcuts.txt when not yet installed, re-executes."""
+def ensure_venv_and_reexec(script=None):
+    """Creates bench/.venv if needed, installs requirements-lightcuts.txt when not yet installed, re-executes
+    `script` (default: this file) inside it with the same arguments."""
     req_text = REQUIREMENTS.read_text() + (BENCH_DIR / "requirements.txt").read_text()
     if in_bench_venv() and STAMP.exists() and STAMP.read_text() == req_text:
         return
@@ -89,7 +90,7 @@ def ensure_venv_and_reexec():
         print(f"[lightcuts_bench] installing {REQUIREMENTS.name} into {VENV_DIR}", flush=True)
         subprocess.run([str(venv_python()), "-m", "pip", "install", "-q", "-r", str(REQUIREMENTS)], check=True)
         STAMP.write_text(req_text)
-    os.execv(str(venv_python()), [str(venv_python()), str(Path(__file__).resolve())] + sys.argv[1:])
+    os.execv(str(venv_python()), [str(venv_python()), str(Path(script or __file__).resolve())] + sys.argv[1:])
 
 
 def ensure_lcrender(path):

@@ -13,3 +13,7 @@ lc_add_test(test_fast_bounds_portable lc_base test_fast_bounds.cpp ${PROJECT_SOU
             ${PROJECT_SOURCE_DIR}/bounds/material_bounds.cpp)
 target_compile_definitions(test_fast_bounds_portable PRIVATE LC_SIMD_PORTABLE)
 lc_layer_include(test_fast_bounds_portable bounds)
+# CGAL as the exact oracle of the pair bounds' Minkowski sums (docs/mdlc.md): boxes through Nef polyhedra, hulls and
+# 14-DOPs through exact polytope distances and quadratic programs.
+lc_add_test(test_minkowski_cgal lc_bounds test_minkowski_cgal.cpp)
+target_link_libraries(test_minkowski_cgal PRIVATE CGAL::CGAL)
