@@ -91,7 +91,7 @@ void GatherTree::build(const std::vector<GatherPoint>& points, const CubeMapGeom
 
 uint32_t GatherTree::buildRange(uint32_t begin, uint32_t end, uint64_t seed) {
     if (end - begin == 1) return makeLeafRef(order_[begin]);
-    // The widest of the 9 coordinates splits at its median.
+    // The widest of the 10 coordinates splits at its median.
     SplitKey lo, hi;
     std::array<float, 7> aLo, aHi;
     lo.fill(INFINITY), hi.fill(-INFINITY), aLo.fill(INFINITY), aHi.fill(-INFINITY);
@@ -127,8 +127,10 @@ uint32_t GatherTree::buildRange(uint32_t begin, uint32_t end, uint64_t seed) {
     uint32_t index = uint32_t(nodes_.size());
     nodes_.push_back(n);
     if (cube_) {
+        // Grown first, then copied: the children's maps may live in this same buffer.
         const size_t t = size_t(cube_->texelCount());
-        nodeTexels_.insert(nodeTexels_.end(), texels(c0), texels(c0) + t);
+        nodeTexels_.resize((size_t(index) + 1) * t);
+        std::copy_n(texels(c0), t, &nodeTexels_[index * t]);
         cube_->maxInto(&nodeTexels_[index * t], texels(c1));
     }
     return index;

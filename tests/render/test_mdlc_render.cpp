@@ -85,6 +85,7 @@ TEST(MdlcRender, DefaultsStayWithinTwoPercentOfVplAndWithinTheErrorBound) {
     EXPECT_GT(mdlc.stats.number("gather_split_share"), 0.05);
 }
 
+namespace {
 // The error of creating the integrator of `directive` (an Integrator line) on a small scene; fails the test if
 // it is created.
 SceneError integratorError(const std::string& directive) {
@@ -99,6 +100,7 @@ SceneError integratorError(const std::string& directive) {
     ADD_FAILURE() << "expected an error for " << directive;
     return SceneError(FileLoc{}, "");
 }
+}  // namespace
 
 TEST(MdlcRender, BadParametersAreErrorsAtTheirLine) {
     SceneError e = integratorError("Integrator \"mdlc\"\n  \"string gatherscope\" \"sample\"\n");
