@@ -7,6 +7,7 @@
 
 #include "base/rng.h"
 #include "integrator/many_light_host.h"
+#include "integrator/vpl.h"
 #include "tests/bounds/lobe_material.h"
 
 namespace lc::test {
@@ -90,6 +91,31 @@ inline std::unique_ptr<SurfaceResponse> makeMockSurface(MockMaterial kind, const
             m.addGGX(0.1, 0.1, 1, false, 1);
     }
     return std::make_unique<LobeSurface>(n, wo, m, RGB(0.9f, 0.7f, 0.5f));
+}
+
+// n VPLs of every kind (6 in 10 oriented, 2 omni, 1 spot, 1 directional) on a slab z in [zLow, zHigh] above
+// receivers at z = 0 (positions in [-2, 2]^2), facing down with some spread; intensities sum to about 1.
+inline VPLSet slabVPLs(size_t n, uint64_t seed, float zLow, float zHigh) {
+    VPLSet s;
+    s.minDist2 = 1e-4f;
+    RNG rng(seed);
+    for (size_t i = 0; i < n; ++i) {
+        VPL v;
+        int k = int(i % 10);
+        v.kind = k < 6 ? VPLKind::Oriented : (k < 8 ? VPLKind::Omni : (k < 9 ? VPLKind::Spot : VPLKind::Directional));
+        float x = rng.uniform() * 4 - 2, y = rng.uniform() * 4 - 2;  // named draws, in a fixed order
+        v.p = Point3(x, y, zLow + (zHigh - zLow) * rng.uniform());
+        float nx = rng.uniform() - 0.5f, ny = rng.uniform() - 0.5f;
+        v.n = normalize(Vec3(nx, ny, -1));
+        float r = rng.uniform(), g = rng.uniform(), b = rng.uniform();
+        v.intensity = RGB(0.5f + r, 0.5f + g, 0.5f + b) / float(n);
+        if (v.kind == VPLKind::Spot) {
+            v.cosFalloffEnd = std::cos(radians(40));
+            v.cosFalloffStart = std::cos(radians(30));
+        }
+        s.lights.push_back(v);
+    }
+    return s;
 }
 
 // Visibility: a segment is blocked when it crosses the plane z = blockerZ inside |x| < blockerHalfWidth; with

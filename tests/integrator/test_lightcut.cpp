@@ -10,27 +10,8 @@ using namespace lc;
 
 namespace {
 
-VPLSet sceneVPLs(size_t n, uint64_t seed) {
-    VPLSet s;
-    s.minDist2 = 1e-4f;
-    RNG rng(seed);
-    for (size_t i = 0; i < n; ++i) {
-        VPL v;
-        int k = int(i % 10);
-        v.kind = k < 6 ? VPLKind::Oriented : (k < 8 ? VPLKind::Omni : (k < 9 ? VPLKind::Spot : VPLKind::Directional));
-        // Lights on a ceiling-like slab above the receivers, facing down, plus some spread.
-        v.p = Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 2 + rng.uniform());
-        v.n = v.kind == VPLKind::Directional ? normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, -1))
-                                             : normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, -1));
-        v.intensity = RGB(0.5f + rng.uniform(), 0.5f + rng.uniform(), 0.5f + rng.uniform()) / float(n);
-        if (v.kind == VPLKind::Spot) {
-            v.cosFalloffEnd = std::cos(radians(40));
-            v.cosFalloffStart = std::cos(radians(30));
-        }
-        s.lights.push_back(v);
-    }
-    return s;
-}
+// Lights on a ceiling-like slab above the receivers (mock_host.h).
+VPLSet sceneVPLs(size_t n, uint64_t seed) { return test::slabVPLs(n, seed, 2, 3); }
 
 RGB exactSum(const VPLSet& vpls, const ShadingPoint& sp, const ManyLightHost& host) {
     RGB L(0.f);

@@ -15,25 +15,10 @@ using namespace lc;
 
 namespace {
 
-// Lights of every kind on a slab above the receivers (as test_lightcut.cpp), facing down.
+// Lights of every kind on a slab above the receivers (mock_host.h), reaching down to z = 1.
 VPLSet slabVPLs(size_t n, uint64_t seed) {
-    VPLSet s;
-    s.minDist2 = 1e-4f;
+    VPLSet s = test::slabVPLs(n, seed, 1, 3);
     s.sceneRadius = 10;
-    RNG rng(seed);
-    for (size_t i = 0; i < n; ++i) {
-        VPL v;
-        int k = int(i % 10);
-        v.kind = k < 6 ? VPLKind::Oriented : (k < 8 ? VPLKind::Omni : (k < 9 ? VPLKind::Spot : VPLKind::Directional));
-        v.p = Point3(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, 1 + 2 * rng.uniform());
-        v.n = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, -1));
-        v.intensity = RGB(0.5f + rng.uniform(), 0.5f + rng.uniform(), 0.5f + rng.uniform()) / float(n);
-        if (v.kind == VPLKind::Spot) {
-            v.cosFalloffEnd = std::cos(radians(40));
-            v.cosFalloffStart = std::cos(radians(30));
-        }
-        s.lights.push_back(v);
-    }
     return s;
 }
 
@@ -175,10 +160,10 @@ TEST(PairBound, DominatesTheExactSumOfEveryPair) {
            quantile(pointRatios, 0.5), quantile(pointRatios, 0.9), pointRatios.size(), quantile(clusterRatios, 0.5),
            quantile(clusterRatios, 0.9), clusterRatios.size());
     // Tightness against the exact sums (the pairs mix every light kind and cone, so many sums are far below any
-    // box bound): measured medians 2.28 (one point) and 38.3 (clusters), limits with a quarter of slack, so a
+    // box bound): measured medians 2.2 (one point) and 35.9 (clusters), limits with a quarter of slack, so a
     // looser pair bound fails (tests/mutations/M10).
-    EXPECT_LE(quantile(pointRatios, 0.5), 2.9);
-    EXPECT_LE(quantile(clusterRatios, 0.5), 48);
+    EXPECT_LE(quantile(pointRatios, 0.5), 2.75);
+    EXPECT_LE(quantile(clusterRatios, 0.5), 45);
 }
 
 // Drawn per key, a cluster's representative falls on each point in proportion to its strength (luminance), and
