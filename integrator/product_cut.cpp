@@ -213,8 +213,11 @@ class ProductCut {
     // The error bound of the pair (g, l): lightcuts' per-point bound for a single gather point (tighter), else
     // pairErrorBound. 0 for a single light at a single point (exact).
     float bound(uint32_t g, uint32_t l, VPLKind kind) const {
-        if (isLeaf(g) && isLeaf(l)) return 0.f;
-        ClusterInfo light = forest_.trees[size_t(kind)].info(l, vpls_);
+        return bound(g, isLeaf(l), forest_.trees[size_t(kind)].info(l, vpls_), kind);
+    }
+    // The same with the light cluster's ClusterInfo at hand (consider() has it).
+    float bound(uint32_t g, bool lightIsLeaf, ClusterInfo light, VPLKind kind) const {
+        if (isLeaf(g) && lightIsLeaf) return 0.f;
         RGB strength = tree_.strength(g);
         if (isLeaf(g)) {
             light.intensity = light.intensity * strength;
@@ -239,7 +242,7 @@ class ProductCut {
         }
         PairNode n;
         n.gather = g, n.light = l, n.kind = uint8_t(kind), n.lightRun = lightRun;
-        n.bound = bound(g, l, kind);
+        n.bound = bound(g, false, light, kind);  // (not both leaves: handled above)
         if (n.bound == 0) return;  // no light of L reaches any point of G
         n.splitsGather = splitGather(g, l, kind, lightRun);
         n.estimate = RGB(0.f);
