@@ -2,9 +2,9 @@
 """Benchmarks multidimensional lightcuts (mdlc) against per-sample lightcuts and the brute force over the same
 gather points.
 
-    python3 bench/mdlc_bench.py [--quick] [--res N] [--vpls N] [--reuse] [--no-venv]
+    python3 bench/mdlc_bench.py [--quick] [--res N] [--vpls N] [--scenes a,b] [--merge] [--reuse] [--no-venv]
 
-Per scene (the Cornell box, killeroo-gold, the depth-of-field killeroo, the many-emitter room):
+Per scene (the Cornell box, killeroo-gold, the depth-of-field killeroo, the many-emitter room, killeroo-moving):
   1. cost against gather points per pixel: mdlc on the whole image at 1, 4, 16, 64, 256 spp (render time, pairs,
      shadow rays per pixel, the share of refinements that split the gather side);
   2. at 64 spp, on a crop: mdlc and lightcuts (per sample, its defaults) against vpl with gatherscope pixel (the
@@ -37,6 +37,9 @@ SCENES = {
             "crop_center": (0.5, 0.59375)},
     "emitters": {"file": "scenes/many-emitters/many-emitters.pbrt", "label": "many-emitters (8,192 emitters)",
                  "crop_center": (0.5, 0.75)},
+    # Motion blur: 16 time instants (the default for a moving scene), each with vpls / 16 VPLs.
+    "moving": {"file": "scenes/killeroos/killeroo-moving.pbrt", "label": "killeroo-moving (motion blur)",
+               "crop_center": (0.5, 0.5)},
 }
 MODES = {
     # The issue's size: 512x512, 100k VPLs. vpl costs (pixels x spp x VPLs) rays, so its crop stays small.
@@ -143,6 +146,10 @@ def report(results, docs):
             speedup = f"{c['speedup']:.1f}x" if name == "mdlc" else "1x"
             lines.append(f"| {key} | {name} | {pct(a['share_within_2pct'])} | {pct(a['rel_error_p99'])} | "
                          f"{a['flip_hdr_mean']:.4f} | {outside} | {c[name]['speed_seconds']:.2f} s | {speedup} |")
+    measured = {k: r["measured"] for k, r in results["scenes"].items() if "measured" in r}
+    if measured:
+        lines += ["", "Merged report (`--merge`): each scene was measured at", ""]
+        lines += [f"- {k}: commit {m['commit'][:10]}, `{m['command']}`" for k, m in measured.items()]
     lines.append("")
     (docs / "mdlc.md").write_text("\n".join(lines))
 
@@ -154,6 +161,8 @@ def main():
     ap.add_argument("--vpls", type=int, help="VPL count (default: the mode's)")
     ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated: " + ", ".join(SCENES))
     ap.add_argument("--reuse", action="store_true", help="reuse renders whose command and binary are unchanged")
+    ap.add_argument("--merge", action="store_true",
+                    help="keep the other scenes of the existing mdlc.json (same resolution and VPLs) in the report")
     ap.add_argument("--lcrender", type=Path, default=lb.LCRENDER)
     ap.add_argument("--nthreads", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--docs", type=Path, default=None)
@@ -185,6 +194,18 @@ def main():
         print(f"[mdlc_bench] {e}", file=sys.stderr)
         return 2
     results["bench_seconds"] = time.time() - started
+    if args.merge and (docs / "mdlc.json").exists():
+        old = json.loads((docs / "mdlc.json").read_text())
+        if (old["config"]["res"], old["config"]["vpls"]) != (cfg["res"], cfg["vpls"]):
+            print("[mdlc_bench] --merge: the existing report has another resolution or VPL count", file=sys.stderr)
+            return 2
+        kept = {k: v for k, v in old["scenes"].items() if k not in results["scenes"]}
+        # Each scene keeps the commit and command it was measured with.
+        for key in results["scenes"]:
+            results["scenes"][key]["measured"] = {"commit": results["git"]["commit"], "command": results["command"]}
+        for v in kept.values():
+            v.setdefault("measured", {"commit": old["git"]["commit"], "command": old["command"]})
+        results["scenes"] = {**kept, **results["scenes"]}
     (docs / "mdlc.json").write_text(json.dumps(results, indent=1))
     plot(results, docs / "mdlc_scaling.png")
     report(results, docs)

@@ -34,6 +34,9 @@ void ManyLightIntegrator::preprocess(const ManyLightHost& host, int threads) {
     auto t0 = std::chrono::steady_clock::now();
     vpls_ = generateVPLs(host, vplSettings_);
     vplSeconds_ = secondsSince(t0);
+    shutterOpen_ = host.shutterTime(0.f);
+    shutterClose_ = host.shutterTime(1.f);
+    snapsTime_ = vpls_.instants > 1 || host.sceneMoves();
     // Per-image shading runs on TBB's threads, whose indices may reach its own concurrency.
     int indices = std::max({1, threads, tbb::this_task_arena::max_concurrency()});
     counters_.assign(size_t(indices), Counters());
@@ -50,14 +53,30 @@ RGB ManyLightIntegrator::li(const ManyLightHost& host, const CameraRay& ray, uin
     return L;
 }
 
+float ManyLightIntegrator::cameraSampleTime(float u) const {
+    if (!snapsTime_) return u;  // a static scene: time changes nothing
+    int n = vpls_.instants;
+    int k = std::clamp(int(u * float(n)), 0, n - 1);
+    return (float(k) + 0.5f) / float(n);
+}
+
+int ManyLightIntegrator::instantOf(float time) const {
+    float span = shutterClose_ - shutterOpen_;
+    if (vpls_.instants == 1 || !(span > 0)) return 0;
+    return std::clamp(int((time - shutterOpen_) / span * float(vpls_.instants)), 0, vpls_.instants - 1);
+}
+
 RGB ManyLightIntegrator::gather(const ManyLightHost& host, const CameraRay& ray, uint64_t pathSeed, int32_t pixel,
                                 float weight, GatherBuffer* out) const {
     size_t first = out->points.size();
-    RGB emitted =
-        host.findGatherPoints(ray.o, ray.d, Normal3(0, 0, 0), ray.time, pathSeed, kMaxPointsPerRay, out);
+    // A moving scene's points lie at their instant's time, where its VPLs were made (a pair meets only there).
+    int instant = instantOf(ray.time);
+    float time = snapsTime_ ? vpls_.instantTimes[size_t(instant)] : ray.time;
+    RGB emitted = host.findGatherPoints(ray.o, ray.d, Normal3(0, 0, 0), time, pathSeed, kMaxPointsPerRay, out);
     for (size_t i = first; i < out->points.size(); ++i) {
         out->points[i].strength *= weight;
         out->points[i].pixel = pixel;
+        out->points[i].sp.instant = uint16_t(instant);
     }
     out->samples++;
     out->weightSum += weight;
@@ -121,7 +140,8 @@ ManyLightIntegrator::Counters ManyLightIntegrator::totals() const {
     return t;
 }
 
-float ManyLightIntegrator::meanRadianceEstimate(const ManyLightHost& host, const LightcutEvaluator& evaluator) const {
+float ManyLightIntegrator::meanRadianceEstimate(const ManyLightHost& host,
+                                               const std::function<RGB(const ShadingPoint&)>& estimate) const {
     double sum = 0;
     int count = 0;
     const int grid = 16;
@@ -130,12 +150,10 @@ float ManyLightIntegrator::meanRadianceEstimate(const ManyLightHost& host, const
         for (int i = 0; i < grid; ++i) {
             CameraRay r = host.cameraRay(Point2((i + 0.5f) / grid, (j + 0.5f) / grid));
             buffer.clear();
-            host.findGatherPoints(r.o, r.d, Normal3(0, 0, 0), r.time, hashValues(i, j, 77), kMaxPointsPerRay,
+            float time = snapsTime_ ? vpls_.instantTimes[0] : r.time;
+            host.findGatherPoints(r.o, r.d, Normal3(0, 0, 0), time, hashValues(i, j, 77), kMaxPointsPerRay,
                                   &buffer);
-            for (const GatherPoint& g : buffer.points) {
-                CutStats st;
-                sum += (g.strength * evaluator.evaluate(g.sp, &st)).luminance();
-            }
+            for (const GatherPoint& g : buffer.points) sum += (g.strength * estimate(g.sp)).luminance();
             ++count;
         }
     return count ? float(sum / count) : 0.f;
@@ -147,6 +165,7 @@ void ManyLightIntegrator::reportStats(StatsSink& out) const {
     out.number("vpl_indirect_count", double(vpls_.indirectCount));
     out.number("vpl_generation_seconds", vplSeconds_);
     out.number("vpl_min_distance", std::sqrt(vpls_.minDist2));
+    out.number("time_instants", double(vpls_.instants));
     Counters total = totals();
     out.number("shading_points", double(total.shadingPoints));
     out.number("shadow_rays", double(total.shadowRays));
@@ -167,7 +186,10 @@ class VPLIntegrator final : public ManyLightIntegrator {
     RGB shade(const ManyLightHost& host, const ShadingPoint& sp, Counters& c, AovSink*) const override {
         c.shadingPoints++;
         RGB L(0.f);
-        for (const VPL& v : vpls_.lights) {
+        // The lights of the point's instant only.
+        size_t first = vpls_.instantBegin[sp.instant], last = vpls_.instantBegin[size_t(sp.instant) + 1];
+        for (size_t i = first; i < last; ++i) {
+            const VPL& v = vpls_.lights[i];
             RGB u = vplUnshadowed(v, sp, vpls_.minDist2);
             if (u.isBlack()) continue;  // zero without a ray (behind the surface or the light)
             c.shadowRays++;
@@ -198,18 +220,31 @@ class LightcutsIntegrator final : public ManyLightIntegrator {
 
   private:
     void preprocessMethod(const ManyLightHost& host) override {
-        forest_ = LightForest::build(vpls_, settings_.builder, settings_.treeSeedOr(vplSettings_.seed),
-                                     settings_.representatives);
+        // One forest per time instant: a point's cut runs over its instant's lights only.
+        auto t0 = std::chrono::steady_clock::now();
+        forests_.clear();
+        for (int k = 0; k < vpls_.instants; ++k)
+            forests_.push_back(LightForest::build(vpls_, settings_.builder, settings_.treeSeedOr(vplSettings_.seed),
+                                                  settings_.representatives, vpls_.instants > 1 ? k : -1));
+        buildSeconds_ = secondsSince(t0);
         // The absolute floor: minerror times the mean radiance of a coarse pass over the image (without a
         // floor), so that dark and shadowed points stop refining at an error nobody can see.
-        evaluator_ = std::make_unique<LightcutEvaluator>(vpls_, forest_, host, settings_, 0.f);
-        absoluteFloor_ = settings_.minError * meanRadianceEstimate(host, *evaluator_);
-        evaluator_ = std::make_unique<LightcutEvaluator>(vpls_, forest_, host, settings_, absoluteFloor_);
+        makeEvaluators(host, 0.f);
+        absoluteFloor_ = settings_.minError * meanRadianceEstimate(host, [&](const ShadingPoint& sp) {
+                             CutStats st;
+                             return evaluators_[0]->evaluate(sp, &st);
+                         });
+        makeEvaluators(host, absoluteFloor_);
+    }
+    void makeEvaluators(const ManyLightHost& host, float floor) {
+        evaluators_.clear();
+        for (const LightForest& f : forests_)
+            evaluators_.push_back(std::make_unique<LightcutEvaluator>(vpls_, f, host, settings_, floor));
     }
 
     RGB shade(const ManyLightHost&, const ShadingPoint& sp, Counters& c, AovSink* aovs) const override {
         CutStats st;
-        RGB L = evaluator_->evaluate(sp, &st);
+        RGB L = evaluators_[sp.instant]->evaluate(sp, &st);
         c.shadingPoints++;
         c.shadowRays += st.shadowRays;
         c.shadowRaysSkipped += st.shadowRaysSkipped;
@@ -237,16 +272,19 @@ class LightcutsIntegrator final : public ManyLightIntegrator {
         out.number("occluder_patch_proofs", double(t.patchProofs));
         out.number("nodes_visited_per_shading_point", double(t.nodesVisited) / n);
         out.array("cut_size_histogram_pow2", std::vector<double>(t.cutHistogram.begin(), t.cutHistogram.end()));
-        out.number("tree_build_seconds", forest_.buildSeconds);
-        out.number("tree_memory_bytes", double(forest_.memoryBytes()));
+        size_t memory = 0;
+        for (const LightForest& f : forests_) memory += f.memoryBytes();
+        out.number("tree_build_seconds", buildSeconds_);
+        out.number("tree_memory_bytes", double(memory));
         out.number("tree_bytes_per_light",
-                   vpls_.lights.empty() ? 0.0 : double(forest_.memoryBytes()) / double(vpls_.lights.size()));
+                   vpls_.lights.empty() ? 0.0 : double(memory) / double(vpls_.lights.size()));
         out.number("absolute_error_floor", absoluteFloor_);
     }
 
     LightcutSettings settings_;
-    LightForest forest_;
-    std::unique_ptr<LightcutEvaluator> evaluator_;
+    std::vector<LightForest> forests_;  // per time instant
+    std::vector<std::unique_ptr<LightcutEvaluator>> evaluators_;
+    double buildSeconds_ = 0;
     float absoluteFloor_ = 0;
 };
 

@@ -9,6 +9,7 @@
 //     integrator->reportStats(sink);                           // after the image
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +55,13 @@ class ManyLightIntegrator {
     // Before the first sample: VPLs, light trees, pre-passes (which ask the host for camera rays). `threads` is
     // the number of thread indices li() will see.
     void preprocess(const ManyLightHost& host, int threads);
+    // Motion blur (after preprocess): the time instants, and the shutter fraction a camera sample of fraction u
+    // in [0, 1) must be taken at: the middle of u's instant, where that instant's VPLs were made (u itself in a
+    // static scene). A host that
+    // moves calls it before making the camera ray; li() and gather() put every gather point on its ray's
+    // instant whatever the host does, but a moving camera's ray only matches that time when the host asked.
+    int timeInstants() const { return vpls_.instants; }
+    float cameraSampleTime(float u) const;
     // Radiance arriving along one camera ray: emitters the path sees directly, plus the method's estimate at
     // every gather point it reaches (the host follows delta bounces), weighted by the points' strengths.
     // pathSeed picks the delta lobes; thread is in [0, threads). Safe to call from several threads at once.
@@ -91,13 +99,18 @@ class ManyLightIntegrator {
     virtual void preprocessMethod(const ManyLightHost& host) {}
     virtual void reportMethod(StatsSink& out, const Counters& total) const {}
     Counters totals() const;
-    // The mean radiance, per lightcuts, over a 16x16 grid of camera rays through the cells' centres: what the
-    // absolute error floors (minerror) are relative to.
-    float meanRadianceEstimate(const ManyLightHost& host, const LightcutEvaluator& evaluator) const;
+    // The mean radiance, per `estimate` of each gather point (unit strength), over a 16x16 grid of camera rays
+    // through the cells' centres at the first instant: what the absolute error floors (minerror) are relative to.
+    float meanRadianceEstimate(const ManyLightHost& host,
+                               const std::function<RGB(const ShadingPoint&)>& estimate) const;
+    // The time instant of a camera ray's time, and the time the module traces it at.
+    int instantOf(float time) const;
 
     VPLSettings vplSettings_;
     VPLSet vpls_;
     double vplSeconds_ = 0;
+    float shutterOpen_ = 0, shutterClose_ = 0;
+    bool snapsTime_ = false;  // gather points are put on their instant's time (a moving scene)
     mutable std::vector<Counters> counters_;
 };
 

@@ -11,12 +11,15 @@ namespace lc {
 
 namespace {
 
-// The 10 coordinates a split compares: position, shading normal, mirror direction and the material's scale (its
-// lobes' summed reflectances), the directions and the scale as lengths; the mirror direction counts in
-// proportion to gloss (1 - the sharpest reflection lobe's roughness), 0 for diffuse points, so glossy points with
-// different highlights part first, and points across a texture's edges part as soon as those across an edge of
-// the geometry.
-using SplitKey = std::array<float, 10>;
+// The 11 coordinates a split compares: position, shading normal, mirror direction, the material's scale (its
+// lobes' summed reflectances) and the time instant, the directions, the scale and time as lengths; the mirror
+// direction counts in proportion to gloss (1 - the sharpest reflection lobe's roughness), 0 for diffuse points,
+// so glossy points with different highlights part first, and points across a texture's edges part as soon as
+// those across an edge of the geometry. Moving geometry already parts its instants by position; the time key only
+// parts points the other keys cannot tell apart, as a tie-break: an instant counts as kInstantLength direction
+// units (about a pixel's footprint at 512x512).
+using SplitKey = std::array<float, 11>;
+constexpr float kInstantLength = 1e-3f;
 
 // The sum of a point's lobes' reflectances (and otherMax): how bright its material is, for the split.
 float materialScale(const MaterialLobes& lobes) {
@@ -48,6 +51,7 @@ SplitKey splitKey(const GatherPoint& g, float directionScale, std::array<float, 
     }
     (*angular)[6] = materialScale(lobes);
     k[9] = (*angular)[6] * directionScale;
+    k[10] = float(sp.instant) * kInstantLength * directionScale;
     return k;
 }
 
@@ -72,7 +76,15 @@ void GatherTree::build(const std::vector<GatherPoint>& points, const CubeMapGeom
         if (points[i].sp.surface && points[i].strength.luminance() > 0 && points[i].strength.isFinite())
             order_.push_back(i);
     leafCount_ = order_.size();
+    instantRange_.clear();
+    nodeInstants_.clear();
+    multiInstant_ = false;
     if (order_.empty()) return;
+    leafInstant_.resize(points.size());
+    for (uint32_t i : order_) {
+        leafInstant_[i] = {points[i].sp.instant, points[i].strength};
+        multiInstant_ |= points[i].sp.instant != points[order_[0]].sp.instant;
+    }
     keys_.resize(points.size());
     angular_.resize(points.size());
     for (uint32_t i : order_) keys_[i] = splitKey(points[i], directionScale, &angular_[i]);
@@ -91,7 +103,7 @@ void GatherTree::build(const std::vector<GatherPoint>& points, const CubeMapGeom
 
 uint32_t GatherTree::buildRange(uint32_t begin, uint32_t end, uint64_t seed) {
     if (end - begin == 1) return makeLeafRef(order_[begin]);
-    // The widest of the 10 coordinates splits at its median.
+    // The widest of the coordinates splits at its median.
     SplitKey lo, hi;
     std::array<float, 7> aLo, aHi;
     lo.fill(INFINITY), hi.fill(-INFINITY), aLo.fill(INFINITY), aHi.fill(-INFINITY);
@@ -126,6 +138,7 @@ uint32_t GatherTree::buildRange(uint32_t begin, uint32_t end, uint64_t seed) {
     n.materialSpread = aHi[6] > 0 ? (aHi[6] - aLo[6]) / aHi[6] : 0.f;
     uint32_t index = uint32_t(nodes_.size());
     nodes_.push_back(n);
+    if (multiInstant_) mergeInstants(index, c0, c1);
     if (cube_) {
         // Grown first, then copied: the children's maps may live in this same buffer.
         const size_t t = size_t(cube_->texelCount());
@@ -134,6 +147,53 @@ uint32_t GatherTree::buildRange(uint32_t begin, uint32_t end, uint64_t seed) {
         cube_->maxInto(&nodeTexels_[index * t], texels(c1));
     }
     return index;
+}
+
+void GatherTree::mergeInstants(uint32_t index, uint32_t c0, uint32_t c1) {
+    auto [a, na] = instants(c0);
+    auto [b, nb] = instants(c1);
+    mergeScratch_.clear();  // (nodeInstants_ may grow while a and b point into it)
+    for (size_t i = 0, j = 0; i < na || j < nb;) {
+        if (j == nb || (i < na && a[i].instant < b[j].instant)) {
+            mergeScratch_.push_back(a[i++]);
+        } else if (i == na || b[j].instant < a[i].instant) {
+            mergeScratch_.push_back(b[j++]);
+        } else {
+            mergeScratch_.push_back({a[i].instant, a[i].strength + b[j].strength});
+            ++i, ++j;
+        }
+    }
+    if (instantRange_.size() <= index) instantRange_.resize(index + 1);
+    instantRange_[index] = {uint32_t(nodeInstants_.size()), uint32_t(mergeScratch_.size())};
+    nodeInstants_.insert(nodeInstants_.end(), mergeScratch_.begin(), mergeScratch_.end());
+}
+
+std::pair<const GatherTree::InstantStrength*, size_t> GatherTree::instants(uint32_t ref) const {
+    if (isLeaf(ref)) return {&leafInstant_[leafLight(ref)], 1};
+    if (!multiInstant_) return {nullptr, 0};  // (commonInstant() and strength() instead)
+    auto [first, count] = instantRange_[ref];
+    return {nodeInstants_.data() + first, count};
+}
+
+RGB GatherTree::strengthAt(uint32_t ref, int t) const {
+    auto [list, n] = instants(ref);
+    const InstantStrength* end = list + n;
+    const InstantStrength* it = std::lower_bound(
+        list, end, uint32_t(t), [](const InstantStrength& c, uint32_t v) { return c.instant < v; });
+    return it != end && it->instant == uint32_t(t) ? it->strength : RGB(0.f);
+}
+
+uint32_t GatherTree::representativeForAt(uint32_t ref, uint64_t key, int t) const {
+    if (!multiInstant_) return representativeFor(ref, key);
+    const uint64_t instantKey = hashValues(key, uint64_t(t), 0x7173);
+    while (!isLeaf(ref)) {
+        const GatherTreeNode& n = nodes_[ref];
+        float l0 = strengthAt(n.child[0], t).luminance(), l1 = strengthAt(n.child[1], t).luminance();
+        // In proportion to the children's strengths at t; a child without points of instant t is never taken.
+        bool first = l1 <= 0 || (l0 > 0 && drawCoin(ref, instantKey) * (l0 + l1) < l0);
+        ref = n.child[first ? 0 : 1];
+    }
+    return leafLight(ref);
 }
 
 uint32_t GatherTree::representativeFor(uint32_t ref, uint64_t key) const {
@@ -184,6 +244,21 @@ std::string GatherTree::validate() const {
             error = "node strength is not the sum of its points'";
         if (std::find(mine.begin(), mine.end(), n.representative) == mine.end() && error.empty())
             error = "representative outside its subtree";
+        if (multiInstant_) {
+            auto [list, count] = instants(ref);
+            RGB instantSum(0.f);
+            for (size_t k = 0; k < count; ++k) {
+                instantSum += list[k].strength;
+                RGB children = strengthAt(n.child[0], int(list[k].instant)) + strengthAt(n.child[1], int(list[k].instant));
+                bool ordered = k == 0 || list[k].instant > list[k - 1].instant;
+                bool adds = std::abs(children.luminance() - list[k].strength.luminance()) <= 1e-4f * children.luminance();
+                if (!(ordered && adds) && error.empty())
+                    error = "per-instant strengths out of order or not their children's sums";
+            }
+            if (std::abs(instantSum.luminance() - n.strength.luminance()) > 1e-4f * n.strength.luminance() &&
+                error.empty())
+                error = "per-instant strengths do not add up to the node's";
+        }
         out->insert(out->end(), mine.begin(), mine.end());
     };
     std::vector<uint32_t> all;

@@ -4,8 +4,8 @@
 // representative point drawn in proportion to strength (luminance), so that the estimate
 // S_G I_L M G V(rep pair) is unbiased over the draws (fixed, as in the paper, or drawn per light cluster:
 // representativeFor). Built top-down, splitting at the median of the widest of position, shading normal, (for
-// glossy points) mirror direction and material scale, directions and scale as lengths of a fraction of the
-// scene's size (public codes: the scene diagonal / 8).
+// glossy points) mirror direction, material scale and time instant, directions, scale and time as lengths of a
+// fraction of the scene's size (public codes: the scene diagonal / 8).
 #pragma once
 
 #include <array>
@@ -63,10 +63,27 @@ class GatherTree {
         return drawCoin(ref, key) < nodes_[ref].firstShare ? 0 : 1;
     }
     // Every point once, boxes and strengths add up, representatives in their subtree, maps dominate their
-    // children's: "" or the first violation (tests).
+    // children's, per-instant strengths add up: "" or the first violation (tests).
     std::string validate() const;
 
+    // --- Time instants (Multidimensional lightcuts, section 5) ---
+    // Whether the points lie at more than one instant; if so every node keeps its strength per instant.
+    bool multiInstant() const { return multiInstant_; }
+    struct InstantStrength {
+        uint32_t instant;
+        RGB strength;
+    };
+    // A leaf's instant and strength, or in a multi-instant tree a node's strengths per instant present in it, in
+    // instant order. (In a tree whose points share one instant, commonInstant() and strength() say it all.)
+    std::pair<const InstantStrength*, size_t> instants(uint32_t ref) const;
+    int commonInstant() const { return empty() ? 0 : int(leafInstant_[order_[0]].instant); }
+    // representativeFor among the points of instant t only (in proportion to their strengths); the same as
+    // representativeFor when the points share one instant. The node must hold points of instant t.
+    uint32_t representativeForAt(uint32_t ref, uint64_t key, int t) const;
+
   private:
+    RGB strengthAt(uint32_t ref, int t) const;
+    void mergeInstants(uint32_t index, uint32_t c0, uint32_t c1);
     static float drawCoin(uint32_t ref, uint64_t key) {
         return float(mixBits(key ^ (uint64_t(ref) * 0x9E3779B97F4A7C15ULL)) >> 40) * 0x1p-24f;
     }
@@ -76,11 +93,16 @@ class GatherTree {
     size_t leafCount_ = 0;
     uint32_t root_ = 0;
     std::vector<uint32_t> order_;        // the active points, reordered by the build
-    std::vector<std::array<float, 10>> keys_;    // each point's split coordinates (gather_tree.cpp)
+    std::vector<std::array<float, 11>> keys_;    // each point's split coordinates (gather_tree.cpp)
     std::vector<std::array<float, 7>> angular_;  // its normal, mirror direction / roughness and material scale
     std::vector<GatherTreeNode> nodes_;
     std::vector<float> leafTexels_;      // point i's map at i * texelCount() (points not in the tree: unused)
     std::vector<float> nodeTexels_;      // node i's map at i * texelCount()
+    bool multiInstant_ = false;
+    std::vector<InstantStrength> leafInstant_;                // point i's instant and strength
+    std::vector<std::pair<uint32_t, uint32_t>> instantRange_;  // node i's entries in nodeInstants_ (first, count)
+    std::vector<InstantStrength> nodeInstants_;
+    std::vector<InstantStrength> mergeScratch_;
 };
 
 }  // namespace lc

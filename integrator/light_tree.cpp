@@ -292,12 +292,14 @@ class LightTreeBuilder {
 };
 
 LightTree LightTree::build(const VPLSet& vpls, VPLKind kind, TreeBuilder builder, uint64_t seed,
-                           RepresentativeChoice choice) {
+                           RepresentativeChoice choice, int instant) {
     LightTree tree;
     tree.kind_ = kind;
+    tree.instant_ = vpls.instants > 1 ? instant : kAllInstants;
     std::vector<uint32_t> lights;
     for (size_t i = 0; i < vpls.lights.size(); ++i)
-        if (vpls.lights[i].kind == kind) lights.push_back(uint32_t(i));
+        if (vpls.lights[i].kind == kind && (tree.instant_ == kAllInstants || vpls.lights[i].instant == instant))
+            lights.push_back(uint32_t(i));
     tree.lightCount_ = lights.size();
     if (lights.empty()) return tree;
     tree.nodes_.resize(lights.size() - 1);
@@ -311,6 +313,8 @@ LightTree LightTree::build(const VPLSet& vpls, VPLKind kind, TreeBuilder builder
         b.topDown(lights);
     else
         b.bottomUp(lights);
+    if (tree.instant_ == kAllInstants && vpls.instants > 1)
+        tree.buildInstantClusters(vpls, hashValues(seed, uint64_t(kind), 0x1257), choice);
     return tree;
 }
 
@@ -341,6 +345,8 @@ std::string LightTree::validate(const VPLSet& vpls) const {
             if (leafLight(ref) >= vpls.lights.size()) return "leaf index out of range";
             if (seen[leafLight(ref)]++) return "light " + std::to_string(leafLight(ref)) + " appears twice";
             if (vpls.lights[leafLight(ref)].kind != kind_) return "light of another kind in the tree";
+            if (instant_ != kAllInstants && vpls.lights[leafLight(ref)].instant != instant_)
+                return "light of another instant in the tree";
             continue;
         }
         const LightTreeNode& n = nodes_[ref];
@@ -378,11 +384,12 @@ std::string LightTree::validate(const VPLSet& vpls) const {
     if (!error.empty()) return error;
     size_t count = 0;
     for (size_t i = 0; i < seen.size(); ++i)
-        if (vpls.lights[i].kind == kind_) {
+        if (vpls.lights[i].kind == kind_ && (instant_ == kAllInstants || vpls.lights[i].instant == instant_)) {
             if (seen[i] != 1) return "light " + std::to_string(i) + " is missing";
             ++count;
         }
-    return count == lightCount_ ? "" : "light count mismatch";
+    if (count != lightCount_) return "light count mismatch";
+    return perInstant() ? validateInstants(vpls) : "";
 }
 
 }  // namespace lc

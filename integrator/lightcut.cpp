@@ -36,11 +36,11 @@ size_t LightForest::memoryBytes() const {
 }
 
 LightForest LightForest::build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed,
-                               RepresentativeChoice choice) {
+                               RepresentativeChoice choice, int instant) {
     auto t0 = std::chrono::steady_clock::now();
     LightForest f;
     for (int k = 0; k < kVPLKindCount; ++k)
-        f.trees[size_t(k)] = LightTree::build(vpls, VPLKind(k), builder, seed, choice);
+        f.trees[size_t(k)] = LightTree::build(vpls, VPLKind(k), builder, seed, choice, instant);
     f.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return f;
 }

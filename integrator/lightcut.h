@@ -83,12 +83,13 @@ struct CutStats {
     float estimate = 0;     // luminance of the result
 };
 
-// The light trees of a VPL set, one per kind.
+// The light trees of a VPL set, one per kind: over the lights of one time instant, or of all (mdlc).
 struct LightForest {
     std::array<LightTree, kVPLKindCount> trees;
     double buildSeconds = 0;
     size_t memoryBytes() const;
-    static LightForest build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed, RepresentativeChoice choice);
+    static LightForest build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed, RepresentativeChoice choice,
+                             int instant = LightTree::kAllInstants);
 };
 
 // The error bound M^u G^u |I_C| (luminance) of a cluster at a shading point; 0 when no light of the cluster

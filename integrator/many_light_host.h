@@ -42,6 +42,7 @@ struct ShadingPoint {
     Normal3 ns;          // shading normal (unit); zero in a medium
     Vec3 wo;             // unit, toward the viewer / previous path vertex
     float time = 0;
+    uint16_t instant = 0;  // the module's time instant of `time` (VPLSet::instants); set by the module, not the host
     const SurfaceResponse* surface = nullptr;
     bool inMedium() const { return ng.x == 0 && ng.y == 0 && ng.z == 0; }
 };
@@ -74,7 +75,9 @@ class GatherBuffer {
     }
 };
 
-// A ray leaving the camera (unit direction, render space).
+// A ray leaving the camera (unit direction, render space), at a render time in the shutter interval (a host
+// with motion asks ManyLightIntegrator::cameraSampleTime for the camera sample's time, so that it falls on one of
+// the module's time instants).
 struct CameraRay {
     Point3 o;
     Vec3 d;
@@ -122,6 +125,14 @@ class ManyLightHost {
     virtual std::optional<EmissionRay> sampleEmissionRay(size_t i, Point2 uPos, Point2 uDir) const = 0;
     // Radius of a sphere enclosing the scene (for directional lights' shadow rays and VPL placement).
     virtual float sceneRadius() const = 0;
+
+    // --- Time (motion blur) ---
+    // Whether anything moves over the shutter (the camera or geometry). A host that says no gets one time
+    // instant and pays nothing for time; emitters are taken as static (as pbrt-v4's lights are).
+    virtual bool sceneMoves() const { return false; }
+    // The render time at fraction u in [0, 1] of the shutter interval: what CameraRay::time and the times
+    // passed to findGatherPoints are in.
+    virtual float shutterTime(float u) const { return u; }
 
     // --- Camera ---
     // The ray through the point u in [0,1]^2 of the pixels being rendered (x to the right, y down), through the

@@ -49,13 +49,21 @@ class MdlcIntegrator final : public ManyLightIntegrator {
 
   private:
     void preprocessMethod(const ManyLightHost& host) override {
+        // One forest over every time instant (with per-instant clusters when there are several).
         forest_ = LightForest::build(vpls_, settings_.builder, uint64_t(vplSettings_.seed), settings_.representatives);
-        // The floor is lightcuts' (driver.cpp), per unit of film weight.
+        // The floor is lightcuts' (driver.cpp), per unit of film weight, from lightcuts' settings at a point, on a
+        // forest of the first instant's lights.
         LightcutSettings ls;
         ls.builder = settings_.builder;
         ls.representatives = settings_.representatives;
-        LightcutEvaluator prepass(vpls_, forest_, host, ls, 0.f);
-        absoluteFloor_ = settings_.minError * meanRadianceEstimate(host, prepass);
+        LightForest first = vpls_.instants > 1 ? LightForest::build(vpls_, ls.builder, uint64_t(vplSettings_.seed),
+                                                                    ls.representatives, 0)
+                                               : LightForest();
+        LightcutEvaluator prepass(vpls_, vpls_.instants > 1 ? first : forest_, host, ls, 0.f);
+        absoluteFloor_ = settings_.minError * meanRadianceEstimate(host, [&](const ShadingPoint& sp) {
+                             CutStats st;
+                             return prepass.evaluate(sp, &st);
+                         });
         evaluator_ = std::make_unique<ProductCutEvaluator>(vpls_, forest_, host, settings_, absoluteFloor_);
     }
 

@@ -52,9 +52,50 @@ float pairErrorBound(const Bounds3& gatherBox, const RGB& gatherStrength, const 
 
 namespace {
 
+// Time (Multidimensional lightcuts, section 5): calls fn(t, S_G(t) I_L(t)) for each instant t at which both the
+// gather cluster g and the light cluster l have points and lights (in instant order); a pair meets only within an
+// instant.
+template <class Fn>
+void forEachInstant(const GatherTree& gt, uint32_t g, const LightTree& lt, uint32_t l, const VPLSet& vpls, Fn&& fn) {
+    if (!isLeaf(g) && !gt.multiInstant()) {
+        int t = gt.commonInstant();
+        RGB intensity = lt.intensityAt(l, t, vpls);
+        if (!intensity.isBlack()) fn(t, gt.strength(g) * intensity);
+        return;
+    }
+    auto [list, count] = gt.instants(g);
+    if (isLeaf(l)) {  // the light's instant only
+        const VPL& v = vpls.lights[leafLight(l)];
+        for (size_t k = 0; k < count; ++k)
+            if (list[k].instant == v.instant) return fn(int(v.instant), list[k].strength * v.intensity);
+        return;
+    }
+    for (size_t k = 0; k < count; ++k) {
+        RGB intensity = lt.intensityAt(l, int(list[k].instant), vpls);
+        if (!intensity.isBlack()) fn(int(list[k].instant), list[k].strength * intensity);
+    }
+}
+
+}  // namespace
+
+RGB instantPairWeight(const GatherTree& gather, uint32_t g, const LightTree& light, uint32_t l, const VPLSet& vpls) {
+    RGB sum(0.f);
+    forEachInstant(gather, g, light, l, vpls, [&](int, const RGB& w) { sum += w; });
+    return sum;
+}
+
+namespace {
+
+// A pair's representative pair: a gather point and a light (kNoLight: the pair adds nothing), and the weight their
+// M G V is multiplied by: the pair's strength x intensity, over the probability of the instant it drew, if any.
+struct RepPair {
+    uint32_t point = 0, light = kNoLight;
+    RGB weight{0.f};
+};
+
 // A pair in the cut. Its estimate is the sum over the two children of the side it splits (`splitsGather`) of
-// S_child I_child (M G V at the child's representative pair), as lightcuts' nodes take theirs from their two
-// children (lightcut.h): two representative pairs, one of them the pair's own. childMGV: those M G V at unit
+// weight x (M G V at the child's representative pair), as lightcuts' nodes take theirs from their two children
+// (lightcut.h): two representative pairs, one of them usually the pair's own. childMGV: those M G V at unit
 // strength and intensity, which the children reuse when the pair is refined.
 struct PairNode {
     float bound;
@@ -64,11 +105,8 @@ struct PairNode {
     bool splitsGather;
     RGB estimate;
     RGB childMGV[2];
-    uint32_t childRepG[2];  // the gather representative of each child pair
+    RepPair childRep[2];
 };
-
-// No gather representative known yet.
-constexpr uint32_t kUnknown = ~0u;
 
 struct HeapEntry {
     float bound;
@@ -101,7 +139,7 @@ class ProductCut {
         if (tree_.empty()) return;
         for (int k = 0; k < kVPLKindCount; ++k) {
             const LightTree& t = forest_.trees[size_t(k)];
-            if (!t.empty()) consider(tree_.root(), t.root(), VPLKind(k), nullptr, kUnknown, 0);
+            if (!t.empty()) consider(tree_.root(), t.root(), VPLKind(k), nullptr, nullptr, 0);
         }
     }
 
@@ -118,7 +156,7 @@ class ProductCut {
             for (int k = 0; k < 2; ++k) {
                 uint32_t g = n.gather, l = n.light;
                 (n.splitsGather ? g : l) = childOf(n, k);
-                consider(g, l, VPLKind(n.kind), &n.childMGV[k], n.childRepG[k], run);
+                consider(g, l, VPLKind(n.kind), &n.childMGV[k], &n.childRep[k], run);
             }
         }
     }
@@ -132,22 +170,67 @@ class ProductCut {
 
   private:
     float threshold() const { return s_.maxError * std::max(total_.luminance(), floor_); }
-    static uint32_t lightRep(const LightTree& t, uint32_t ref) {
+    // The light cluster's representative over every instant: the key of its gather representatives' draw (a
+    // light split's child that keeps it keeps the pair's gather representative).
+    static uint32_t lightKey(const LightTree& t, uint32_t ref) {
         return isLeaf(ref) ? leafLight(ref) : t.node(ref).representative;
     }
+    int instantOf(uint32_t point) const { return points_[point].sp.instant; }
 
-    // The representative point of gather cluster g paired with a light cluster of representative `light`.
-    uint32_t gatherRep(uint32_t g, uint32_t light) const {
-        if (s_.gatherRepresentative == GatherRepresentative::Fixed) return tree_.representative(g);
-        return tree_.representativeFor(g, hashValues(seed_, light));
+    // The representative point of gather cluster g paired with a light cluster of key `light` (lightKey), among
+    // its points of instant t.
+    uint32_t gatherRep(uint32_t g, uint32_t light, int t) const {
+        if (s_.gatherRepresentative == GatherRepresentative::Fixed)
+            return timed_ ? tree_.representativeForAt(g, seed_, t) : tree_.representative(g);
+        return tree_.representativeForAt(g, hashValues(seed_, light), t);
     }
-    // The same for child k of gather node g, knowing g's (repG): the child holding g's draw keeps it, so only
-    // the other one draws (one descent instead of two).
-    uint32_t childGatherRep(uint32_t g, int k, uint32_t repG, uint32_t light) const {
-        uint32_t c = tree_.node(g).child[k];
-        if (s_.gatherRepresentative == GatherRepresentative::Fixed) return tree_.representative(c);
-        uint64_t key = hashValues(seed_, light);
-        return tree_.drawnChild(g, key) == k ? repG : tree_.representativeFor(c, key);
+
+    template <class Fn>
+    void forEachInstant(uint32_t g, uint32_t l, const LightTree& lt, Fn&& fn) const {
+        lc::forEachInstant(tree_, g, lt, l, vpls_, fn);
+    }
+    RGB pairWeight(uint32_t g, uint32_t l, const LightTree& lt) const {
+        return instantPairWeight(tree_, g, lt, l, vpls_);
+    }
+
+    // The representative pair of (g, l), a function of the pair and the seed only, so a parent computes its
+    // children's exactly. One instant: the gather representative drawn for the light cluster's key, the light
+    // cluster's representative, and weight S_G I_L. Several: an instant drawn in proportion to S_G(t) I_L(t)
+    // (luminance; the coin keyed by the light cluster, so its children often draw the same), then the gather
+    // representative among that instant's points and the light cluster's representative of that instant: unbiased,
+    // and its estimate stays below the pair's bound, which takes the same sum over instants.
+    RepPair drawRepPair(uint32_t g, uint32_t l, VPLKind kind) const {
+        const LightTree& lt = forest_.trees[size_t(kind)];
+        const uint32_t key = lightKey(lt, l);
+        RepPair r;
+        if (!timed_) {
+            r.point = gatherRep(g, key, 0);
+            r.light = key;
+            r.weight = tree_.strength(g) * (isLeaf(l) ? vpls_.lights[leafLight(l)].intensity : lt.node(l).intensity);
+            return r;
+        }
+        float total = 0;
+        forEachInstant(g, l, lt, [&](int, const RGB& w) { total += std::max(0.f, w.luminance()); });
+        if (!(total > 0)) return r;
+        float target = float(mixBits(hashValues(seed_, key, 0x1d57)) >> 40) * 0x1p-24f * total;
+        int chosen = -1;
+        RGB weight(0.f);
+        float lum = 0;
+        forEachInstant(g, l, lt, [&](int t, const RGB& w) {
+            float lw = std::max(0.f, w.luminance());
+            if (chosen >= 0 || lw <= 0) return;
+            target -= lw;
+            if (target < 0) chosen = t, weight = w, lum = lw;
+        });
+        if (chosen < 0) {  // rounding left the target past the last instant: take the last one with weight
+            forEachInstant(g, l, lt, [&](int t, const RGB& w) {
+                if (w.luminance() > 0) chosen = t, weight = w, lum = w.luminance();
+            });
+        }
+        r.point = isLeaf(g) ? leafLight(g) : gatherRep(g, key, chosen);
+        r.light = lt.representativeAt(l, chosen, vpls_);
+        r.weight = weight * (total / lum);
+        return r;
     }
 
     // The side to split: SplitRule's choice between two inner nodes, else the one that is not a leaf.
@@ -210,53 +293,58 @@ class ProductCut {
         return mg * vplTransmittance(v, sp, host_);
     }
 
-    // The error bound of the pair (g, l): lightcuts' per-point bound for a single gather point (tighter), else
-    // pairErrorBound. 0 for a single light at a single point (exact).
+    // The error bound of the pair (g, l): lightcuts' per-point bound for a single gather point (tighter; with the
+    // intensity of the point's instant), else pairErrorBound, with several instants over the sum of S_G(t) I_L(t).
+    // 0 for a single light at a single point (exact).
     float bound(uint32_t g, uint32_t l, VPLKind kind) const {
-        return bound(g, isLeaf(l), forest_.trees[size_t(kind)].info(l, vpls_), kind);
+        return bound(g, l, forest_.trees[size_t(kind)].info(l, vpls_), kind);
     }
     // The same with the light cluster's ClusterInfo at hand (consider() has it).
-    float bound(uint32_t g, bool lightIsLeaf, ClusterInfo light, VPLKind kind) const {
-        if (isLeaf(g) && lightIsLeaf) return 0.f;
-        RGB strength = tree_.strength(g);
+    float bound(uint32_t g, uint32_t l, ClusterInfo light, VPLKind kind) const {
+        if (isLeaf(g) && isLeaf(l)) return 0.f;
+        const LightTree& lt = forest_.trees[size_t(kind)];
         if (isLeaf(g)) {
-            light.intensity = light.intensity * strength;
+            light.intensity = lt.intensityAt(l, instantOf(leafLight(g)), vpls_) * tree_.strength(g);
             return clusterErrorBound(light, kind, points_[leafLight(g)].sp, vpls_.minDist2);
+        }
+        RGB strength = tree_.strength(g);
+        if (timed_) {
+            strength = pairWeight(g, l, lt);
+            light.intensity = RGB(1.f);
         }
         return pairErrorBound(tree_.box(g), strength, tree_.texels(g), cube_, light, kind, vpls_.minDist2);
     }
 
-    // Enters the pair (g, l) into the cut; knownMGV: the M G V of its own representative pair, if known.
-    // knownRepG: its gather representative, if known (kUnknown: not).
-    void consider(uint32_t g, uint32_t l, VPLKind kind, const RGB* knownMGV, uint32_t knownRepG, uint8_t lightRun) {
+    // Enters the pair (g, l) into the cut; knownMGV: the M G V of its own representative pair, and knownRep that
+    // pair, if known (its parent drew them).
+    void consider(uint32_t g, uint32_t l, VPLKind kind, const RGB* knownMGV, const RepPair* knownRep,
+                  uint8_t lightRun) {
         st_.nodesVisited++;
         const LightTree& lt = forest_.trees[size_t(kind)];
         ClusterInfo light = lt.info(l, vpls_);
-        RGB strength = tree_.strength(g);
-        uint32_t repG = knownRepG != kUnknown ? knownRepG : gatherRep(g, light.representative);
+        const RepPair rep = knownRep ? *knownRep : drawRepPair(g, l, kind);
         if (isLeaf(g) && isLeaf(l)) {  // a single light at a single point: exact, never refined
-            RGB mgv = knownMGV ? *knownMGV : unitMGV(repG, light.representative);
-            total_ += strength * light.intensity * mgv;
+            if (rep.light == kNoLight) return;  // of another instant: they never meet
+            RGB mgv = knownMGV ? *knownMGV : unitMGV(rep.point, rep.light);
+            total_ += rep.weight * mgv;
             st_.pairs++;
             return;
         }
         PairNode n;
         n.gather = g, n.light = l, n.kind = uint8_t(kind), n.lightRun = lightRun;
-        n.bound = bound(g, false, light, kind);  // (not both leaves: handled above)
+        n.bound = bound(g, l, light, kind);  // (not both leaves: handled above)
         if (n.bound == 0) return;  // no light of L reaches any point of G
         n.splitsGather = splitGather(g, l, kind, lightRun);
         n.estimate = RGB(0.f);
         for (int k = 0; k < 2; ++k) {
             uint32_t c = childOf(n, k);
-            uint32_t cg = n.splitsGather ? c : g, cl = n.splitsGather ? l : c;
-            uint32_t cRepL = lightRep(lt, cl);
-            uint32_t cRepG = n.splitsGather ? childGatherRep(g, k, repG, cRepL)
-                                            : (cRepL == light.representative ? repG : gatherRep(g, cRepL));
-            n.childRepG[k] = cRepG;
-            bool own = cRepG == repG && cRepL == light.representative;
-            n.childMGV[k] = own && knownMGV ? *knownMGV : unitMGV(cRepG, cRepL);
-            RGB cIntensity = isLeaf(cl) ? vpls_.lights[leafLight(cl)].intensity : lt.node(cl).intensity;
-            n.estimate += tree_.strength(cg) * cIntensity * n.childMGV[k];
+            RepPair cr = n.splitsGather ? drawRepPair(c, l, kind) : drawRepPair(g, c, kind);
+            n.childRep[k] = cr;
+            n.childMGV[k] = RGB(0.f);
+            if (cr.light == kNoLight) continue;  // the child's points and lights share no instant: it adds 0
+            bool own = cr.point == rep.point && cr.light == rep.light;
+            n.childMGV[k] = own && knownMGV ? *knownMGV : unitMGV(cr.point, cr.light);
+            n.estimate += cr.weight * n.childMGV[k];
         }
         total_ += n.estimate;
         st_.pairs++;
@@ -273,6 +361,7 @@ class ProductCut {
     const std::vector<GatherPoint>& points_;
     const float floor_;
     const uint64_t seed_;
+    const bool timed_ = vpls_.instants > 1;  // several time instants: pairs meet within one
     GatherTree& tree_;
     Scratch& x_;
     PairCutStats st_;

@@ -25,6 +25,7 @@ struct VPL {
     float cosFalloffStart = 1, cosFalloffEnd = 0;  // Spot only (pbrt-v4 smoothstep falloff)
     VPLKind kind = VPLKind::Omni;
     bool indirect = false;  // left by a light path (instant radiosity) rather than sampled on an emitter
+    uint16_t instant = 0;   // the time instant whose scene made it (VPLSet::instants); lights only meet its points
 };
 
 // Emission profile of a VPL toward a unit direction w leaving the light (w = normalize(x - y)).
@@ -47,11 +48,18 @@ inline float vplEmission(const VPL& v, const Vec3& w) {
 }
 
 // The VPLs of a scene, with the settings that made them (for stats and reproducibility).
+// Motion blur (Multidimensional lightcuts, section 5): the shutter is cut into `instants` discrete time instants;
+// each has its own VPLs, made on the scene as it stands at that time and carrying the whole scene's light, and
+// lit gather points of that instant only. They lie in instant order: instant k's are
+// lights[instantBegin[k], instantBegin[k + 1]). A static scene has one instant.
 struct VPLSet {
     std::vector<VPL> lights;
     size_t directCount = 0, indirectCount = 0;
     float minDist2 = 0;  // clamping: the 1/d^2 of every estimate and bound uses max(d^2, minDist2)
     float sceneRadius = 1;
+    int instants = 1;
+    std::vector<size_t> instantBegin = {0, 0};  // instants + 1 offsets into lights
+    std::vector<float> instantTimes = {0.f};    // render time of each instant (the host's CameraRay::time)
 };
 
 }  // namespace lc

@@ -19,9 +19,21 @@ std::optional<SettingError> VPLSettings::validate() const {
                                         std::to_string(int(needed / (1 << 20))) + " MiB, more than half of this "
                                         "machine's " + std::to_string(int(physical / (1 << 20))) + " MiB"};
     if (maxDepth < 1) return SettingError{"maxdepth", "\"maxdepth\" must be >= 1"};
+    if (timeInstants < 0 || timeInstants > kMaxTimeInstants)
+        return SettingError{"timeinstants", "\"timeinstants\" must be in [0, " + std::to_string(kMaxTimeInstants) +
+                                                "] (0: automatic)"};
+    if (timeInstants > vplCount)
+        return SettingError{"timeinstants", "\"timeinstants\" " + std::to_string(timeInstants) +
+                                                " leaves instants without VPLs: \"vpls\" is " +
+                                                std::to_string(vplCount)};
     if (!(minDistance >= 0) || !std::isfinite(minDistance))
         return SettingError{"mindist", "\"mindist\" must be a finite number >= 0"};
     return std::nullopt;
+}
+
+int VPLSettings::instantsFor(const ManyLightHost& host) const {
+    if (timeInstants > 0) return timeInstants;
+    return host.sceneMoves() ? std::min(kDefaultMovingInstants, vplCount) : 1;
 }
 
 RGB vplUnshadowed(const VPL& v, const ShadingPoint& sp, float minDist2) {
@@ -44,6 +56,7 @@ namespace {
 
 // VPLs at emitter points (area: oriented, cosine; infinite: directional) and the delta lights.
 void addDirectVPLs(const ManyLightHost& host, size_t budget, uint64_t seed, VPLSet* out) {
+    // (Emitters are static over the shutter: the instant's time does not change them.)
     std::vector<size_t> sampled;
     std::vector<float> power;
     for (size_t i = 0; i < host.emitterCount(); ++i) {
@@ -130,8 +143,9 @@ void addDirectVPLs(const ManyLightHost& host, size_t budget, uint64_t seed, VPLS
 }
 
 // Instant radiosity: light paths from emitters chosen by power; a VPL at every non-delta hit.
-void addIndirectVPLs(const ManyLightHost& host, size_t budget, const VPLSettings& s, VPLSet* out) {
-    if (budget == 0 || s.maxDepth < 2 || host.emitterCount() == 0) return;
+void addIndirectVPLs(const ManyLightHost& host, size_t budget, int maxDepth, uint64_t seed, float time,
+                     VPLSet* out) {
+    if (budget == 0 || maxDepth < 2 || host.emitterCount() == 0) return;
     std::vector<float> power;
     for (size_t i = 0; i < host.emitterCount(); ++i) power.push_back(std::max(0.f, host.emitter(i).power.average()));
     Distribution1D pick(power);
@@ -142,7 +156,7 @@ void addIndirectVPLs(const ManyLightHost& host, size_t budget, const VPLSettings
     // Enough paths to fill the budget; a cap guards against scenes where light never reaches a surface.
     const size_t maxPaths = budget * 64;
     while (vpls.size() < budget && paths < maxPaths) {
-        RNG rng(hashValues(s.seed, paths, 0x11947));
+        RNG rng(hashValues(seed, paths, 0x11947));
         ++paths;
         float pmf;
         size_t e = pick.sampleDiscrete(rng.uniform(), &pmf);
@@ -155,10 +169,10 @@ void addIndirectVPLs(const ManyLightHost& host, size_t budget, const VPLSettings
         Point3 o = er->o;
         Vec3 d = er->d;
         Normal3 originNormal = er->n;
-        for (int depth = 1; depth < s.maxDepth; ++depth) {
+        for (int depth = 1; depth < maxDepth; ++depth) {
             // Light paths take the first non-delta hit only; their own scattering samples every lobe.
             hit.clear();
-            host.findGatherPoints(o, d, originNormal, er->time, hashValues(s.seed, paths, depth), 1, &hit);
+            host.findGatherPoints(o, d, originNormal, time, hashValues(seed, paths, depth), 1, &hit);
             if (hit.points.empty()) break;
             const ShadingPoint& sp = hit.points[0].sp;
             beta *= hit.points[0].strength;
@@ -196,7 +210,7 @@ void addIndirectVPLs(const ManyLightHost& host, size_t budget, const VPLSettings
         v.intensity /= float(paths);
         out->lights.push_back(v);
     }
-    out->indirectCount = vpls.size();
+    out->indirectCount += vpls.size();
 }
 
 }  // namespace
@@ -206,11 +220,24 @@ VPLSet generateVPLs(const ManyLightHost& host, const VPLSettings& s) {
     set.sceneRadius = host.sceneRadius();
     float minDist = s.minDistance * set.sceneRadius;
     set.minDist2 = minDist * minDist;
-    size_t total = size_t(s.vplCount);
-    size_t directBudget = s.maxDepth >= 2 ? total / 2 : total;
-    addDirectVPLs(host, directBudget, s.seed, &set);
-    size_t used = set.lights.size();
-    addIndirectVPLs(host, total > used ? total - used : 0, s, &set);
+    set.instants = s.instantsFor(host);
+    set.instantBegin.assign(1, 0);
+    set.instantTimes.clear();
+    size_t total = std::max<size_t>(1, size_t(s.vplCount) / size_t(set.instants));
+    for (int k = 0; k < set.instants; ++k) {
+        // Instant k at the middle of its share of the shutter (cameraSampleTime puts camera samples there too).
+        float time = host.shutterTime((float(k) + 0.5f) / float(set.instants));
+        // Instant 0 keeps the seed of a static scene's VPLs; the others draw their own.
+        uint64_t seed = k == 0 ? uint64_t(s.seed) : hashValues(uint64_t(s.seed), uint64_t(k), 0x71e5);
+        size_t first = set.lights.size();
+        size_t directBudget = s.maxDepth >= 2 ? total / 2 : total;
+        addDirectVPLs(host, directBudget, seed, &set);
+        size_t used = set.lights.size() - first;
+        addIndirectVPLs(host, total > used ? total - used : 0, s.maxDepth, seed, time, &set);
+        for (size_t i = first; i < set.lights.size(); ++i) set.lights[i].instant = uint16_t(k);
+        set.instantBegin.push_back(set.lights.size());
+        set.instantTimes.push_back(time);
+    }
     return set;
 }
 

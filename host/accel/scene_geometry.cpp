@@ -417,6 +417,7 @@ std::vector<SceneGeometry::TopLevelShape> SceneGeometry::topLevelShapes() const 
 }
 
 bool SceneGeometry::hasInstances() const { return !impl_->instances.empty(); }
+bool SceneGeometry::hasMotion() const { return impl_->haveTimeRange; }
 bool SceneGeometry::hasAlpha() const { return impl_->hasAlpha; }
 
 bool SceneGeometry::occluded(const Ray& ray, float tMax) const {

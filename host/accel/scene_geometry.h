@@ -73,6 +73,7 @@ class SceneGeometry {
     };
     std::vector<TopLevelShape> topLevelShapes() const;
     bool hasInstances() const;  // object instances or animated shapes (which are instances too)
+    bool hasMotion() const;     // animated shapes or instances: something moves over the shutter
     bool hasAlpha() const;
 
   private:

@@ -50,7 +50,11 @@ struct FilmSample {
     Ray ray;
     float weight;
 };
-FilmSample generateFilmSample(const Camera& camera, const Filter& filter, Sampler& sampler, int x, int y, int s);
+// Maps the sampler's shutter fraction u in [0, 1) to the one the camera takes (an integrator with discrete time
+// instants); empty: u itself.
+using CameraTimeMap = std::function<float(float)>;
+FilmSample generateFilmSample(const Camera& camera, const Filter& filter, Sampler& sampler, int x, int y, int s,
+                              const CameraTimeMap& timeMap = {});
 
 // The tiled, multi-threaded pixel loop every image integrator shares (integrators/pixel_loop.cpp): 16x16 tiles handed
 // to threads from an atomic counter, each thread with its own sampler clone; fn(x, y, sampler, thread state) is
@@ -64,6 +68,8 @@ class PixelIntegrator : public Integrator {
     virtual RGB li(const Ray& ray, Sampler& sampler, ThreadState& ts, int x, int y) const = 0;
     // Once before the pixel loop (e.g. registering AOV channels with ctx.film).
     virtual void preprocess(RenderContext& ctx) { (void)ctx; }
+    // How camera samples' times are taken (after preprocess): continuous unless the integrator says otherwise.
+    virtual CameraTimeMap timeMap() const { return {}; }
     // The tiled, multi-threaded camera-sample loop (integrators/pixel_loop.cpp).
     void render(RenderContext& ctx) override;
 };

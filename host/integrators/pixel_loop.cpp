@@ -8,12 +8,14 @@
 
 namespace lc {
 
-FilmSample generateFilmSample(const Camera& camera, const Filter& filter, Sampler& sampler, int x, int y, int s) {
+FilmSample generateFilmSample(const Camera& camera, const Filter& filter, Sampler& sampler, int x, int y, int s,
+                              const CameraTimeMap& timeMap) {
     sampler.startPixelSample({x, y}, s);
     FilterSample fsample = filter.sample(sampler.getPixel2D());
     CameraSample cs;
     cs.pFilm = Point2(float(x) + 0.5f + fsample.p.x, float(y) + 0.5f + fsample.p.y);
     cs.time = sampler.get1D();
+    if (timeMap) cs.time = timeMap(cs.time);
     if (camera.hasLens())
         cs.pLens = sampler.get2D();
     else
@@ -53,9 +55,10 @@ void forEachPixel(RenderContext& ctx, const std::function<void(int x, int y, Sam
 void PixelIntegrator::render(RenderContext& ctx) {
     preprocess(ctx);
     const int spp = ctx.sampler.samplesPerPixel();
+    const CameraTimeMap times = timeMap();
     forEachPixel(ctx, [&](int x, int y, Sampler& sampler, ThreadState& ts) {
         for (int s = 0; s < spp; ++s) {
-            FilmSample fs = generateFilmSample(*ctx.scene.camera, ctx.film.filter(), sampler, x, y, s);
+            FilmSample fs = generateFilmSample(*ctx.scene.camera, ctx.film.filter(), sampler, x, y, s, times);
             ctx.film.addSample(x, y, li(fs.ray, sampler, ts, x, y), fs.weight);
             ts.scratch.reset();
         }

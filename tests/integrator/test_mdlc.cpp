@@ -242,3 +242,151 @@ INSTANTIATE_TEST_SUITE_P(
                       CutCase{GatherRepresentative::Fixed, SplitRule::LargerBox},
                       CutCase{GatherRepresentative::PerLight, SplitRule::Alternate},
                       CutCase{GatherRepresentative::PerLight, SplitRule::SmallerBound}));
+
+namespace {
+// The slab's lights spread over `instants` time instants (in instant order, as generateVPLs lays them out), each
+// instant's lights carrying the whole light (intensities times instants) and moved by `shift` along x per instant
+// (as the VPLs on a moving object: small light clusters hold few instants).
+VPLSet timedSlabVPLs(size_t n, uint64_t seed, int instants, float shift) {
+    VPLSet s = slabVPLs(n, seed);
+    std::vector<VPL> all = s.lights;
+    s.lights.clear();
+    s.instants = instants;
+    s.instantBegin.assign(1, 0);
+    s.instantTimes.clear();
+    for (int k = 0; k < instants; ++k) {
+        for (size_t i = size_t(k); i < n; i += size_t(instants)) {
+            VPL v = all[i];
+            v.instant = uint16_t(k);
+            v.intensity *= float(instants);
+            v.p.x += shift * float(k);
+            s.lights.push_back(v);
+        }
+        s.instantBegin.push_back(s.lights.size());
+        s.instantTimes.push_back((float(k) + 0.5f) / float(instants));
+    }
+    return s;
+}
+
+RGB bruteForceTimed(const VPLSet& vpls, const std::vector<GatherPoint>& points, const ManyLightHost& host) {
+    RGB L(0.f);
+    for (const GatherPoint& g : points)
+        for (size_t i = vpls.instantBegin[g.sp.instant]; i < vpls.instantBegin[g.sp.instant + 1u]; ++i)
+            L += g.strength * vplUnshadowed(vpls.lights[i], g.sp, vpls.minDist2) *
+                 vplTransmittance(vpls.lights[i], g.sp, host);
+    return L;
+}
+}  // namespace
+
+// Motion blur's time instants: a light tree over several instants keeps per-instant clusters that add up (validate),
+// and the product cut over points of several instants, refined to its leaves, is the brute force in which a point
+// meets only its instant's lights (not all of them: that sum differs by far); at the default maxerror each
+// pixel's error stays within its cut's bound.
+TEST(ProductCutTime, PairsMeetOnlyWithinTheirInstant) {
+    const int instants = 8;
+    VPLSet vpls = timedSlabVPLs(800, 9, instants, 0.15f);
+    for (auto choice : {RepresentativeChoice::Central, RepresentativeChoice::Random}) {
+        LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 3, choice);
+        for (int k = 0; k < kVPLKindCount; ++k) {
+            const LightTree& t = forest.trees[size_t(k)];
+            EXPECT_EQ(t.validate(vpls), "") << "kind " << k;
+            if (t.nodeCount() > 0) {
+                EXPECT_TRUE(t.perInstant());
+            }
+        }
+        // A tree of one instant holds that instant's lights only.
+        LightForest one = LightForest::build(vpls, TreeBuilder::BottomUp, 3, choice, 2);
+        size_t held = 0;
+        for (const LightTree& t : one.trees) {
+            EXPECT_EQ(t.validate(vpls), "");
+            held += t.lightCount();
+        }
+        EXPECT_EQ(held, vpls.instantBegin[3] - vpls.instantBegin[2]);
+    }
+    LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 3, RepresentativeChoice::Central);
+    test::MockHost host;
+    host.blockerZ = 0.7f;
+    host.blockerHalfWidth = 0.4f;
+    MdlcSettings exact;
+    exact.maxError = 1e-9f;
+    exact.maxCutSize = 100000000;
+    ProductCutEvaluator exactCut(vpls, forest, host, exact, 0.f), normalCut(vpls, forest, host, MdlcSettings{}, 0.f);
+    double pairsSum = 0;
+    for (int pixel = 0; pixel < 8; ++pixel) {
+        PixelPoints px = pixelPoints(32, Point3(0.25f * float(pixel % 6) - 0.6f, 0.1f, 0.f), 0.15f,
+                                     pixel % 2 ? 1.2f : 0.2f, -1, uint64_t(pixel));
+        for (size_t i = 0; i < px.points.size(); ++i) px.points[i].sp.instant = uint16_t(i % instants);
+        RGB truth = bruteForceTimed(vpls, px.points, host);
+        RGB everyInstant = bruteForce(vpls, px.points, host);
+        EXPECT_GT(everyInstant.luminance(), 2 * truth.luminance());
+        PairCutStats st;
+        RGB est = exactCut.evaluate(px.points, px.weightSum, uint64_t(pixel), &st);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(est[c], truth[c], 1e-4f * truth[c] + 1e-9f) << "pixel " << pixel;
+        est = normalCut.evaluate(px.points, px.weightSum, uint64_t(pixel), &st);
+        EXPECT_LE(std::abs(est.luminance() - truth.luminance()), st.errorBound * 1.001f + 1e-7f) << "pixel " << pixel;
+        pairsSum += st.pairs;
+    }
+    printf("mean pairs per pixel at the defaults: %.1f of %d point x light pairs\n", pairsSum / 8, 32 * 800 / 8);
+    EXPECT_LT(pairsSum / 8, 0.6 * 32 * 800 / 8);
+}
+
+// The intensity term of a timed pair (instantPairWeight) is exactly the sum over its points of S_j times their
+// instant's lights' intensities (the paper's bound, S_G times the largest intensity over instants, is ~instants
+// times that for a small light cluster of a moving object); the pair bound built on it dominates the exact sum of
+// every pair over matching instants.
+TEST(PairBound, TimedIntensityTermIsExactAndTheBoundDominates) {
+    const int instants = 8;
+    VPLSet vpls = timedSlabVPLs(800, 9, instants, 0.15f);
+    LightForest forest = LightForest::build(vpls, TreeBuilder::BottomUp, 1, RepresentativeChoice::Central);
+    CubeMapGeometry cube(4);
+    int checked = 0, inexact = 0, violations = 0;
+    std::vector<double> maxFormRatios;  // S_G max_t I_L(t) over the exact term
+    for (int pixel = 0; pixel < 8; ++pixel) {
+        PixelPoints px = pixelPoints(32, Point3(0.3f * float(pixel % 5) - 0.6f, 0.2f, 0.f), 0.3f,
+                                     pixel % 2 ? 1.5f : 0.3f, -1, uint64_t(300 + pixel));
+        for (size_t i = 0; i < px.points.size(); ++i) px.points[i].sp.instant = uint16_t((i * 5 + pixel) % instants);
+        GatherTree tree;
+        tree.build(px.points, &cube, 2.5f, 9);
+        ASSERT_TRUE(tree.multiInstant());
+        ASSERT_EQ(tree.validate(), "");
+        std::vector<uint32_t> gatherRefs = someRefs(tree, tree.nodeCount(), 4, &GatherTree::node);
+        for (int k = 0; k < kVPLKindCount; ++k) {
+            const LightTree& lt = forest.trees[size_t(k)];
+            for (uint32_t l : someRefs(lt, 60, 4, &LightTree::node))
+                for (uint32_t g : gatherRefs) {
+                    if (isLeaf(g)) continue;  // a single point takes lightcuts' bound at its own instant
+                    std::vector<uint32_t> pts, lights;
+                    leavesOf(tree, g, &pts, &GatherTree::node);
+                    leavesOf(lt, l, &lights, &LightTree::node);
+                    RGB term(0.f);
+                    double exact = 0;
+                    for (uint32_t p : pts)
+                        for (uint32_t i : lights) {
+                            if (vpls.lights[i].instant != px.points[p].sp.instant) continue;
+                            term += px.points[p].strength * vpls.lights[i].intensity;
+                            exact += (px.points[p].strength *
+                                      vplUnshadowed(vpls.lights[i], px.points[p].sp, vpls.minDist2))
+                                         .luminance();
+                        }
+                    RGB w = instantPairWeight(tree, g, lt, l, vpls);
+                    for (int c = 0; c < 3; ++c) inexact += std::abs(w[c] - term[c]) > 1e-4f * term[c] + 1e-12f;
+                    if (term.luminance() > 0)
+                        maxFormRatios.push_back((tree.strength(g) * lt.maxInstantIntensity(l, vpls)).luminance() /
+                                                term.luminance());
+                    ClusterInfo info = lt.info(l, vpls);
+                    info.intensity = RGB(1.f);
+                    float bound = pairErrorBound(tree.box(g), w, tree.texels(g), cube, info, VPLKind(k), vpls.minDist2);
+                    ++checked;
+                    if (!(exact <= bound * (1 + 1e-4) + 1e-12) && ++violations <= 5)
+                        ADD_FAILURE() << "pixel " << pixel << " kind " << k << ": exact " << exact << " > bound " << bound;
+                }
+        }
+    }
+    std::sort(maxFormRatios.begin(), maxFormRatios.end());
+    printf("TIGHTNESS S_G max_t I_L(t) / exact intensity term: median %.3g p90 %.3g (%zu pairs)\n",
+           maxFormRatios[maxFormRatios.size() / 2], maxFormRatios[maxFormRatios.size() * 9 / 10],
+           maxFormRatios.size());
+    EXPECT_GT(checked, 5000);
+    EXPECT_EQ(inexact, 0);
+    EXPECT_EQ(violations, 0);
+}

@@ -73,7 +73,8 @@ TEST(Settings, DocumentationTablesMatchTheSettings) {
 }
 
 TEST(Settings, DefaultsAreTheStructsInitialValues) {
-    EXPECT_EQ(settingsText(VPLSettings{}), "vpls 10000 maxdepth 5 mindist 0.01 vplseed 0 gatherscope sample");
+    EXPECT_EQ(settingsText(VPLSettings{}),
+              "vpls 10000 maxdepth 5 mindist 0.01 vplseed 0 timeinstants 0 gatherscope sample");
     EXPECT_EQ(settingsText(LightcutSettings{}),
               "maxerror 0.02 maxcutsize 1000 minerror 0.0001 treebuilder bottomup representative central treeseed "
               "vplseed adaptiveshadow 0 occlusionculling true penumbrascale 0.25 estimatelevels 1");

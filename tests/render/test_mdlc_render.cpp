@@ -3,6 +3,7 @@
 // is within 2% of that brute force and none is outside its error-bound AOV; bad parameters are errors at their
 // line.
 #include <cmath>
+#include <cstdio>
 
 #include "host/integrators/integrator.h"
 #include "render_test_util.h"
@@ -11,13 +12,26 @@ using namespace lc;
 
 namespace {
 
-RenderResult renderCornell(const std::string& integrator, int spp, int resolution) {
+// A sphere that moves 0.6 to the right over the shutter, in front of the back wall (motion blur).
+const char* kMovingSphere = R"(
+AttributeBegin
+    Material "diffuse" "rgb reflectance" [0.7 0.7 0.7]
+    Translate -0.4 0.45 0.1
+    ActiveTransform EndTime
+    Translate 0.6 0 0
+    ActiveTransform All
+    Shape "sphere" "float radius" [0.3]
+AttributeEnd
+)";
+
+RenderResult renderCornell(const std::string& integrator, int spp, int resolution, bool moving = false) {
     SceneOverrides ov;
     ov.spp = spp;
     ov.xResolution = ov.yResolution = resolution;
     ov.integrator = parseIntegratorSpec(integrator);
     std::string scene = test::cornellBoxText();
     scene.insert(scene.find("WorldBegin"), "PixelFilter \"gaussian\"\n");  // weights that differ between samples
+    if (moving) scene += kMovingSphere;
     RenderOptions opt;
     opt.quiet = true;
     opt.nThreads = 2;
@@ -85,6 +99,56 @@ TEST(MdlcRender, DefaultsStayWithinTwoPercentOfVplAndWithinTheErrorBound) {
     EXPECT_GT(mdlc.stats.number("gather_split_share"), 0.05);
 }
 
+// Motion blur: a moving scene gets 16 time instants by default, each with its own VPLs on the scene as it stands
+// then; vpl, lightcuts and mdlc shade the same gather points, each meeting its instant's lights only, and mdlc
+// stays within 2% of vpl and within its error bound. The instants blur: against one instant, the moving sphere's
+// pixels change by far more than a static scene's do between the same two settings (there, other VPLs only).
+TEST(MdlcRender, MovingSceneMeetsItsInstantsLightsOnly) {
+    const std::string vplSpec = "vpl \"integer vpls\" [4000] \"string gatherscope\" \"pixel\"";
+    RenderResult vpl = renderCornell(vplSpec, 16, 24, true);
+    RenderResult cuts = renderCornell("lightcuts \"integer vpls\" [4000] \"string gatherscope\" \"pixel\"", 16, 24, true);
+    RenderResult mdlc = renderCornell("mdlc \"integer vpls\" [4000]", 16, 24, true);
+    EXPECT_EQ(vpl.stats.number("time_instants"), 16);
+    EXPECT_EQ(mdlc.stats.number("time_instants"), 16);
+    EXPECT_EQ(vpl.stats.number("shading_points"), mdlc.stats.number("shading_points"));
+    const int bound = channelOf(mdlc.image, "mdlc.errorbound");
+    double mean = test::meanRGB(vpl.image).luminance();
+    int withinMdlc = 0, withinCuts = 0, outsideBound = 0;
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 24; ++x) {
+            float a = luminanceAt(mdlc.image, x, y), b = luminanceAt(vpl.image, x, y), c = luminanceAt(cuts.image, x, y);
+            float tolerance = 0.02f * std::max(b, 1e-3f * float(mean));
+            withinMdlc += std::abs(a - b) <= tolerance;
+            withinCuts += std::abs(c - b) <= tolerance;
+            outsideBound += std::abs(a - b) > mdlc.image.at(x, y, bound) + 1e-5f * std::max(a, b);
+        }
+    EXPECT_GE(withinMdlc, int(0.98 * 24 * 24));
+    EXPECT_GE(withinCuts, int(0.98 * 24 * 24));
+    EXPECT_EQ(outsideBound, 0);
+    // Blur: pixels that change by more than 10% between 16 instants and one, moving and static, in direct light
+    // (whose VPLs are stratified: the static scene's change is their noise alone).
+    const std::string direct = vplSpec + " \"integer maxdepth\" [1]";
+    auto changed = [&](bool moving) {
+        RenderResult many = renderCornell(direct + " \"integer timeinstants\" [16]", 16, 24, moving);
+        RenderResult one = renderCornell(direct + " \"integer timeinstants\" [1]", 16, 24, moving);
+        EXPECT_EQ(one.stats.number("time_instants"), 1);
+        EXPECT_EQ(many.stats.number("time_instants"), 16);
+        int n = 0;
+        for (int y = 0; y < 24; ++y)
+            for (int x = 0; x < 24; ++x) {
+                float a = luminanceAt(many.image, x, y), b = luminanceAt(one.image, x, y);
+                n += std::abs(a - b) > 0.1f * std::max({a, b, 1e-3f * float(mean)});
+            }
+        return n;
+    };
+    int movingChanged = changed(true), staticChanged = changed(false);
+    printf("pixels changed by more than 10%%: moving %d, static %d of %d\n", movingChanged, staticChanged, 24 * 24);
+    EXPECT_GT(movingChanged, 20);
+    EXPECT_GT(movingChanged, 4 * staticChanged);
+    // A static scene left at the automatic choice has one instant.
+    EXPECT_EQ(renderCornell(vplSpec, 1, 8).stats.number("time_instants"), 1);
+}
+
 namespace {
 // The error of creating the integrator of `directive` (an Integrator line) on a small scene; fails the test if
 // it is created.
@@ -111,6 +175,9 @@ TEST(MdlcRender, BadParametersAreErrorsAtTheirLine) {
     EXPECT_EQ(e.location().line, 1);
     e = integratorError("Integrator \"mdlc\" \"string splitrule\" \"widest\"\n");
     EXPECT_NE(e.message().find("largerbox"), std::string::npos) << e.message();
+    e = integratorError("Integrator \"mdlc\"\n\n  \"integer timeinstants\" [-1]\n");
+    EXPECT_NE(e.message().find("timeinstants"), std::string::npos) << e.message();
+    EXPECT_EQ(e.location().line, 3);
     e = integratorError("Integrator \"mdlc\" \"float penumbrascale\" [0.5]\n");  // a lightcuts parameter
     EXPECT_NE(e.message().find("penumbrascale"), std::string::npos) << e.message();
 }

@@ -125,10 +125,12 @@ TEST(VPLSettings, DefaultsAndEveryParameter) {
     EXPECT_EQ(d.maxDepth, 5);
     EXPECT_EQ(d.minDistance, 0.01f);
     EXPECT_EQ(d.seed, 0);
+    EXPECT_EQ(d.timeInstants, 0);
     ParsedParameterVector params = {intParam("vpls", 500, 3), intParam("maxdepth", 1, 4),
-                                     floatParam("mindist", 0.f, 5), intParam("vplseed", 7, 6)};
+                                     floatParam("mindist", 0.f, 5), intParam("vplseed", 7, 6),
+                                     intParam("timeinstants", 8, 7)};
     VPLSettings s = readSettings<VPLSettings>(ParameterDictionary(params, kLoc));
-    EXPECT_EQ(settingsText(s), "vpls 500 maxdepth 1 mindist 0 vplseed 7 gatherscope sample");
+    EXPECT_EQ(settingsText(s), "vpls 500 maxdepth 1 mindist 0 vplseed 7 timeinstants 8 gatherscope sample");
 }
 
 TEST(VPLSettings, BadValuesFailAtTheirLine) {
@@ -146,4 +148,7 @@ TEST(VPLSettings, BadValuesFailAtTheirLine) {
     EXPECT_EQ(line({floatParam("mindist", -1.f, 6)}), 6);
     EXPECT_EQ(line({floatParam("vpls", 1.5f, 7)}), 7);  // the wrong type
     EXPECT_EQ(line({stringParam("gatherscope", "tile", 8)}), 8);
+    EXPECT_EQ(line({intParam("timeinstants", -1, 9)}), 9);
+    EXPECT_EQ(line({intParam("timeinstants", 5000, 10)}), 10);
+    EXPECT_EQ(line({intParam("vpls", 100, 11), intParam("timeinstants", 200, 12)}), 12);  // instants without VPLs
 }

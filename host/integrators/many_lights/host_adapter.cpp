@@ -131,6 +131,12 @@ std::optional<EmissionRay> HostAdapter::sampleEmissionRay(size_t i, Point2 uPos,
     return r;
 }
 
+bool HostAdapter::sceneMoves() const { return scene_.camera->isAnimated() || scene_.geometry.hasMotion(); }
+
+float HostAdapter::shutterTime(float u) const {
+    return lerpf(u, scene_.camera->shutterOpen(), scene_.camera->shutterClose());
+}
+
 CameraRay HostAdapter::cameraRay(Point2 u) const {
     const PixelBounds& b = scene_.film->bounds();
     CameraSample cs;
@@ -346,6 +352,11 @@ class ManyLightPixelIntegrator final : public PixelIntegrator {
         }
     }
 
+    // The camera samples' times fall on the method's time instants (ManyLightIntegrator::cameraSampleTime).
+    CameraTimeMap timeMap() const override {
+        return [m = method_.get()](float u) { return m->cameraSampleTime(u); };
+    }
+
     RGB li(const Ray& ray, Sampler& sampler, ThreadState& ts, int x, int y) const override {
         FilmAovs aovs(*film_, channels_, x, y);
         return method_->li(host_, {ray.o, ray.d, ray.time}, pathSeed(sampler, x, y), ts.threadIndex, &aovs);
@@ -370,8 +381,9 @@ class ManyLightPixelIntegrator final : public PixelIntegrator {
         const int spp = ctx.sampler.samplesPerPixel();
         const PixelBounds& b = ctx.film.bounds();
         int32_t pixel = int32_t((y - b.y0) * b.width() + (x - b.x0));
+        const CameraTimeMap times = timeMap();
         for (int s = 0; s < spp; ++s) {
-            FilmSample fs = generateFilmSample(*ctx.scene.camera, ctx.film.filter(), sampler, x, y, s);
+            FilmSample fs = generateFilmSample(*ctx.scene.camera, ctx.film.filter(), sampler, x, y, s, times);
             CameraRay ray{fs.ray.o, fs.ray.d, fs.ray.time};
             RGB emitted = method_->gather(host_, ray, pathSeed(sampler, x, y), pixel, fs.weight, out);
             ctx.film.addSample(x, y, emitted, fs.weight);

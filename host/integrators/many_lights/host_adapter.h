@@ -26,6 +26,8 @@ class HostAdapter : public ManyLightHost {
     std::optional<EmitterPoint> sampleEmitterPoint(size_t i, Point2 u) const override;
     std::optional<EmissionRay> sampleEmissionRay(size_t i, Point2 uPos, Point2 uDir) const override;
     float sceneRadius() const override { return sceneRadius_; }
+    bool sceneMoves() const override;
+    float shutterTime(float u) const override;
 
     CameraRay cameraRay(Point2 u) const override;
     RGB findGatherPoints(Point3 o, Vec3 d, Normal3 originNormal, float time, uint64_t pathSeed, int maxPoints,
