@@ -7,7 +7,7 @@ path-traced reference (issue 21's last target).
 Per scene:
   1. the reference: `path` at --ref-spp (default 4096), maxdepth 5 as the VPLs' (kept with --reuse);
   2. mdlc at its defaults with --vpls VPLs and --mdlc-spp samples per pixel: its render time T;
-  3. the path tracer's time per sample from a short probe, then `path` at the spp that takes about T;
+  3. `path` at the spp that takes about T (guessed from a short probe, corrected once from the guess's time);
   4. HDR-FLIP and the mean relative error of both against the reference (the emitters the camera sees directly are
      masked out of the relative error: both renderers draw them the same way).
 Writes docs/bench/mdlc_equal_time.md and .json; images go to bench/out/mdlc-equal-time/. The times are those each
@@ -58,10 +58,13 @@ def run_scene(tools, runner, key, args):
     t_mdlc = m["stats"]["render_seconds"]
     out["mdlc"] = {"spp": args.mdlc_spp, "seconds": t_mdlc, "pairs": m["stats"].get("mean_pairs_per_pixel"),
                    **compare(tools, m["exr"], ref_rgb)}
-    probe_spp = 4
+    # The path tracer's spp for mdlc's time: a guess from a short probe (whose fixed costs make it high), then
+    # one correction from the guess's own time.
+    probe_spp = 16
     probe = runner.render(f"{key}_path_probe", scene, PATH_SPEC, res, spp=probe_spp, seed=1)
-    per_spp = probe["stats"]["render_seconds"] / probe_spp
-    spp = max(1, int(round(t_mdlc / per_spp)))
+    spp = max(1, int(round(t_mdlc / probe["stats"]["render_seconds"] * probe_spp)))
+    guess = runner.render(f"{key}_path_guess", scene, PATH_SPEC, res, spp=spp, seed=2)
+    spp = max(1, int(round(spp * t_mdlc / guess["stats"]["render_seconds"])))
     p = runner.render(f"{key}_path_equal", scene, PATH_SPEC, res, spp=spp, seed=2)
     out["path"] = {"spp": spp, "seconds": p["stats"]["render_seconds"], **compare(tools, p["exr"], ref_rgb)}
     out["flip_ratio_path_over_mdlc"] = out["path"]["flip_hdr"] / max(out["mdlc"]["flip_hdr"], 1e-12)
@@ -93,7 +96,7 @@ def report(results, docs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--res", type=int, default=256)
+    ap.add_argument("--res", type=int, default=128)
     ap.add_argument("--vpls", type=int, default=100000)
     ap.add_argument("--mdlc-spp", type=int, default=16)
     ap.add_argument("--ref-spp", type=int, default=4096)

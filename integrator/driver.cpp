@@ -141,7 +141,7 @@ ManyLightIntegrator::Counters ManyLightIntegrator::totals() const {
 }
 
 float ManyLightIntegrator::meanRadianceEstimate(const ManyLightHost& host,
-                                               const std::function<RGB(const ShadingPoint&)>& estimate) const {
+                                                const std::function<RGB(const ShadingPoint&)>& estimate) const {
     double sum = 0;
     int count = 0;
     const int grid = 16;
@@ -224,8 +224,9 @@ class LightcutsIntegrator final : public ManyLightIntegrator {
         auto t0 = std::chrono::steady_clock::now();
         forests_.clear();
         for (int k = 0; k < vpls_.instants; ++k)
-            forests_.push_back(LightForest::build(vpls_, settings_.builder, settings_.treeSeedOr(vplSettings_.seed),
-                                                  settings_.representatives, vpls_.instants > 1 ? k : -1));
+            forests_.push_back(
+                LightForest::build(vpls_, settings_.builder, settings_.treeSeedOr(vplSettings_.seed),
+                                   settings_.representatives, vpls_.instants > 1 ? k : LightTree::kAllInstants));
         buildSeconds_ = secondsSince(t0);
         // The absolute floor: minerror times the mean radiance of a coarse pass over the image (without a
         // floor), so that dark and shadowed points stop refining at an error nobody can see.
@@ -252,9 +253,7 @@ class LightcutsIntegrator final : public ManyLightIntegrator {
         c.clustersCulled += st.clustersCulled;
         c.patchProofs += st.patchProofs;
         c.cutSizeSum += st.cutSize;
-        int bin = 0;
-        while (bin + 1 < int(c.cutHistogram.size()) && (1 << (bin + 1)) <= st.cutSize) ++bin;
-        c.cutHistogram[size_t(bin)]++;
+        c.countCutSize(st.cutSize);
         if (aovs) {
             aovs->add(kCutSize, float(st.cutSize));
             aovs->add(kShadowRays, float(st.shadowRays));

@@ -93,6 +93,12 @@ class ManyLightIntegrator {
         long long pixels = 0, gatherSplits = 0, lightSplits = 0;  // per-pixel methods (mdlc)
         std::vector<long long> cutHistogram = std::vector<long long>(12, 0);  // cut sizes by power of two
         char pad[64];
+        // Counts a cut of `size` nodes (or pairs) in its power-of-two bin of cutHistogram.
+        void countCutSize(int size) {
+            int bin = 0;
+            while (bin + 1 < int(cutHistogram.size()) && (1 << (bin + 1)) <= size) ++bin;
+            cutHistogram[size_t(bin)]++;
+        }
     };
     // The method's estimate at one gather point (unit strength), counting into c and adding AOVs.
     virtual RGB shade(const ManyLightHost& host, const ShadingPoint& sp, Counters& c, AovSink* aovs) const = 0;

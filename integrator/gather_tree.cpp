@@ -249,9 +249,11 @@ std::string GatherTree::validate() const {
             RGB instantSum(0.f);
             for (size_t k = 0; k < count; ++k) {
                 instantSum += list[k].strength;
-                RGB children = strengthAt(n.child[0], int(list[k].instant)) + strengthAt(n.child[1], int(list[k].instant));
+                RGB children =
+                    strengthAt(n.child[0], int(list[k].instant)) + strengthAt(n.child[1], int(list[k].instant));
                 bool ordered = k == 0 || list[k].instant > list[k - 1].instant;
-                bool adds = std::abs(children.luminance() - list[k].strength.luminance()) <= 1e-4f * children.luminance();
+                bool adds =
+                    std::abs(children.luminance() - list[k].strength.luminance()) <= 1e-4f * children.luminance();
                 if (!(ordered && adds) && error.empty())
                     error = "per-instant strengths out of order or not their children's sums";
             }

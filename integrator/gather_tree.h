@@ -99,7 +99,7 @@ class GatherTree {
     std::vector<float> leafTexels_;      // point i's map at i * texelCount() (points not in the tree: unused)
     std::vector<float> nodeTexels_;      // node i's map at i * texelCount()
     bool multiInstant_ = false;
-    std::vector<InstantStrength> leafInstant_;                // point i's instant and strength
+    std::vector<InstantStrength> leafInstant_;                 // point i's instant and strength
     std::vector<std::pair<uint32_t, uint32_t>> instantRange_;  // node i's entries in nodeInstants_ (first, count)
     std::vector<InstantStrength> nodeInstants_;
     std::vector<InstantStrength> mergeScratch_;

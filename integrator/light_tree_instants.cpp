@@ -102,8 +102,8 @@ const LightTree::InstantCluster* LightTree::findInstant(uint32_t node, int t) co
     auto [first, count] = instantRange_[node];
     const InstantCluster* begin = instantClusters_.data() + first;
     const InstantCluster* end = begin + count;
-    const InstantCluster* it =
-        std::lower_bound(begin, end, uint32_t(t), [](const InstantCluster& c, uint32_t v) { return c.instant < v; });
+    const InstantCluster* it = std::lower_bound(begin, end, uint32_t(t),
+                                                [](const InstantCluster& c, uint32_t v) { return c.instant < v; });
     return it != end && it->instant == uint32_t(t) ? it : nullptr;
 }
 
@@ -144,7 +144,8 @@ std::string LightTree::validateInstants(const VPLSet& vpls) const {
             if (k > first && c.instant <= instantClusters_[k - 1].instant) return "instants out of order";
             if (c.representative >= vpls.lights.size() || vpls.lights[c.representative].instant != c.instant)
                 return "an instant's representative is of another instant";
-            RGB children = intensityAt(n.child[0], int(c.instant), vpls) + intensityAt(n.child[1], int(c.instant), vpls);
+            RGB children =
+                intensityAt(n.child[0], int(c.instant), vpls) + intensityAt(n.child[1], int(c.instant), vpls);
             if (!close(children, c.intensity)) return "an instant's intensities do not add up";
             if (representativeAt(n.child[0], int(c.instant), vpls) != c.representative &&
                 representativeAt(n.child[1], int(c.instant), vpls) != c.representative)

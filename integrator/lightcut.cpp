@@ -9,6 +9,15 @@
 
 namespace lc {
 
+std::optional<SettingError> validateCutThresholds(float maxError, int maxCutSize, float minError) {
+    if (!(maxError > 0) || !std::isfinite(maxError))
+        return SettingError{"maxerror", "\"maxerror\" must be a positive number"};
+    if (maxCutSize < 1) return SettingError{"maxcutsize", "\"maxcutsize\" must be >= 1"};
+    if (!(minError >= 0) || !std::isfinite(minError))
+        return SettingError{"minerror", "\"minerror\" must be a finite number >= 0"};
+    return std::nullopt;
+}
+
 std::optional<SettingError> LightcutSettings::validate() const {
     if (estimateLevels != 1 && estimateLevels != 2)
         return SettingError{"estimatelevels", "\"estimatelevels\" must be 1 or 2"};
@@ -16,11 +25,7 @@ std::optional<SettingError> LightcutSettings::validate() const {
         return SettingError{"penumbrascale", "\"penumbrascale\" must be in (0, 1] (1 turns it off)"};
     if (!(adaptiveShadow >= 0 && adaptiveShadow < 1))
         return SettingError{"adaptiveshadow", "\"adaptiveshadow\" must be in [0, 1) (0 turns it off)"};
-    if (!(maxError > 0) || !std::isfinite(maxError))
-        return SettingError{"maxerror", "\"maxerror\" must be a positive number"};
-    if (maxCutSize < 1) return SettingError{"maxcutsize", "\"maxcutsize\" must be >= 1"};
-    if (!(minError >= 0) || !std::isfinite(minError))
-        return SettingError{"minerror", "\"minerror\" must be a finite number >= 0"};
+    if (auto e = validateCutThresholds(maxError, maxCutSize, minError)) return e;
     if (treeSeed && *treeSeed < 0)
         return SettingError{"treeseed", "\"treeseed\" must be >= 0 (leave it out to use vplseed)"};
     if (treeSeed && representatives != RepresentativeChoice::Random)
@@ -35,8 +40,8 @@ size_t LightForest::memoryBytes() const {
     return m;
 }
 
-LightForest LightForest::build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed,
-                               RepresentativeChoice choice, int instant) {
+LightForest LightForest::build(const VPLSet& vpls, TreeBuilder builder, uint64_t seed, RepresentativeChoice choice,
+                               int instant) {
     auto t0 = std::chrono::steady_clock::now();
     LightForest f;
     for (int k = 0; k < kVPLKindCount; ++k)

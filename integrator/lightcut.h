@@ -71,6 +71,9 @@ struct LightcutSettings {
     uint64_t treeSeedOr(int vplSeed) const { return uint64_t(treeSeed ? *treeSeed : vplSeed); }
 };
 
+// The checks of the thresholds lightcuts and mdlc share: maxerror > 0, maxcutsize >= 1, minerror >= 0, finite.
+std::optional<SettingError> validateCutThresholds(float maxError, int maxCutSize, float minError);
+
 // What one cut cost and how good it is, per shading point.
 struct CutStats {
     int cutSize = 0;        // nodes in the final cut

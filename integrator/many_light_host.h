@@ -42,7 +42,7 @@ struct ShadingPoint {
     Normal3 ns;          // shading normal (unit); zero in a medium
     Vec3 wo;             // unit, toward the viewer / previous path vertex
     float time = 0;
-    uint16_t instant = 0;  // the module's time instant of `time` (VPLSet::instants); set by the module, not the host
+    uint16_t instant = 0;  // the module's time instant of `time` (VPLSet::instants), set by the module
     const SurfaceResponse* surface = nullptr;
     bool inMedium() const { return ng.x == 0 && ng.y == 0 && ng.z == 0; }
 };

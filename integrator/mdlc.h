@@ -103,7 +103,8 @@ float pairErrorBound(const Bounds3& gatherBox, const RGB& gatherStrength, const 
 // Time instants (section 5 of the paper; docs/mdlc.md): the sum over instants t of S_G(t) I_L(t) of gather cluster
 // g and light cluster l (tree references), the intensity term of their pair's bound: exact in the instants, as a
 // point meets only its instant's lights. With one instant, S_G I_L.
-RGB instantPairWeight(const GatherTree& gather, uint32_t g, const LightTree& light, uint32_t l, const VPLSet& vpls);
+RGB instantPairWeight(const GatherTree& gather, uint32_t g, const LightTree& light, uint32_t l,
+                      const VPLSet& vpls);
 
 class ProductCutEvaluator {
   public:

@@ -86,9 +86,7 @@ class MdlcIntegrator final : public ManyLightIntegrator {
         c.cutSizeSum += st.pairs;
         c.gatherSplits += st.gatherSplits;
         c.lightSplits += st.lightSplits;
-        int bin = 0;
-        while (bin + 1 < int(c.cutHistogram.size()) && (1 << (bin + 1)) <= st.pairs) ++bin;
-        c.cutHistogram[size_t(bin)]++;
+        c.countCutSize(st.pairs);
     }
 
     void reportMethod(StatsSink& out, const Counters& t) const override {

@@ -10,11 +10,7 @@
 namespace lc {
 
 std::optional<SettingError> MdlcSettings::validate() const {
-    if (!(maxError > 0) || !std::isfinite(maxError))
-        return SettingError{"maxerror", "\"maxerror\" must be a positive number"};
-    if (maxCutSize < 1) return SettingError{"maxcutsize", "\"maxcutsize\" must be >= 1"};
-    if (!(minError >= 0) || !std::isfinite(minError))
-        return SettingError{"minerror", "\"minerror\" must be a finite number >= 0"};
+    if (auto e = validateCutThresholds(maxError, maxCutSize, minError)) return e;
     if (cubeResolution < 1 || cubeResolution > 64)
         return SettingError{"cuberesolution", "\"cuberesolution\" must be in [1, 64]"};
     return std::nullopt;
@@ -56,7 +52,8 @@ namespace {
 // gather cluster g and the light cluster l have points and lights (in instant order); a pair meets only within an
 // instant.
 template <class Fn>
-void forEachInstant(const GatherTree& gt, uint32_t g, const LightTree& lt, uint32_t l, const VPLSet& vpls, Fn&& fn) {
+void forEachInstant(const GatherTree& gt, uint32_t g, const LightTree& lt, uint32_t l, const VPLSet& vpls,
+                    Fn&& fn) {
     if (!isLeaf(g) && !gt.multiInstant()) {
         int t = gt.commonInstant();
         RGB intensity = lt.intensityAt(l, t, vpls);
@@ -78,7 +75,8 @@ void forEachInstant(const GatherTree& gt, uint32_t g, const LightTree& lt, uint3
 
 }  // namespace
 
-RGB instantPairWeight(const GatherTree& gather, uint32_t g, const LightTree& light, uint32_t l, const VPLSet& vpls) {
+RGB instantPairWeight(const GatherTree& gather, uint32_t g, const LightTree& light, uint32_t l,
+                      const VPLSet& vpls) {
     RGB sum(0.f);
     forEachInstant(gather, g, light, l, vpls, [&](int, const RGB& w) { sum += w; });
     return sum;
@@ -206,7 +204,8 @@ class ProductCut {
         if (!timed_) {
             r.point = gatherRep(g, key, 0);
             r.light = key;
-            r.weight = tree_.strength(g) * (isLeaf(l) ? vpls_.lights[leafLight(l)].intensity : lt.node(l).intensity);
+            r.weight =
+                tree_.strength(g) * (isLeaf(l) ? vpls_.lights[leafLight(l)].intensity : lt.node(l).intensity);
             return r;
         }
         float total = 0;

@@ -429,7 +429,19 @@ class SceneBuilder : public ParserTarget {
         scene_->sampler = createSampler(sampler_.name, sampler_.params, overrides_.spp, seed, sampler_.loc);
         sampler_.params.checkUnused();
 
-        if (overrides_.integrator) scene_->integrator = *overrides_.integrator;
+        if (overrides_.integrator) {
+            // The override replaces the file's directive whole; say which of its parameters that drops.
+            const ParsedParameterVector& dropped = scene_->integrator.params.parameters();
+            if (!dropped.empty()) {
+                std::string names;
+                for (const ParsedParameter& p : dropped) names += (names.empty() ? "\"" : ", \"") + p.name + "\"";
+                warn(scene_->integrator.loc, "--integrator " + overrides_.integrator->name +
+                                                 " replaces this Integrator \"" + scene_->integrator.name +
+                                                 "\" and its parameters " + names +
+                                                 " (give them to --integrator to keep them)");
+            }
+            scene_->integrator = *overrides_.integrator;
+        }
 
         try {
             scene_->geometry.commit();

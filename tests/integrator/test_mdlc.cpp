@@ -278,10 +278,10 @@ RGB bruteForceTimed(const VPLSet& vpls, const std::vector<GatherPoint>& points, 
 }
 }  // namespace
 
-// Motion blur's time instants: a light tree over several instants keeps per-instant clusters that add up (validate),
-// and the product cut over points of several instants, refined to its leaves, is the brute force in which a point
-// meets only its instant's lights (not all of them: that sum differs by far); at the default maxerror each
-// pixel's error stays within its cut's bound.
+// Motion blur's time instants: a light tree over several instants keeps per-instant clusters that add up
+// (validate), and the product cut over points of several instants, refined to its leaves, is the brute force in
+// which a point meets only its instant's lights (not all of them: that sum differs by far); at the default
+// maxerror each pixel's error stays within its cut's bound.
 TEST(ProductCutTime, PairsMeetOnlyWithinTheirInstant) {
     const int instants = 8;
     VPLSet vpls = timedSlabVPLs(800, 9, instants, 0.15f);
@@ -310,7 +310,8 @@ TEST(ProductCutTime, PairsMeetOnlyWithinTheirInstant) {
     MdlcSettings exact;
     exact.maxError = 1e-9f;
     exact.maxCutSize = 100000000;
-    ProductCutEvaluator exactCut(vpls, forest, host, exact, 0.f), normalCut(vpls, forest, host, MdlcSettings{}, 0.f);
+    ProductCutEvaluator exactCut(vpls, forest, host, exact, 0.f),
+        normalCut(vpls, forest, host, MdlcSettings{}, 0.f);
     double pairsSum = 0;
     for (int pixel = 0; pixel < 8; ++pixel) {
         PixelPoints px = pixelPoints(32, Point3(0.25f * float(pixel % 6) - 0.6f, 0.1f, 0.f), 0.15f,
@@ -323,7 +324,8 @@ TEST(ProductCutTime, PairsMeetOnlyWithinTheirInstant) {
         RGB est = exactCut.evaluate(px.points, px.weightSum, uint64_t(pixel), &st);
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(est[c], truth[c], 1e-4f * truth[c] + 1e-9f) << "pixel " << pixel;
         est = normalCut.evaluate(px.points, px.weightSum, uint64_t(pixel), &st);
-        EXPECT_LE(std::abs(est.luminance() - truth.luminance()), st.errorBound * 1.001f + 1e-7f) << "pixel " << pixel;
+        EXPECT_LE(std::abs(est.luminance() - truth.luminance()), st.errorBound * 1.001f + 1e-7f)
+            << "pixel " << pixel;
         pairsSum += st.pairs;
     }
     printf("mean pairs per pixel at the defaults: %.1f of %d point x light pairs\n", pairsSum / 8, 32 * 800 / 8);
@@ -344,7 +346,8 @@ TEST(PairBound, TimedIntensityTermIsExactAndTheBoundDominates) {
     for (int pixel = 0; pixel < 8; ++pixel) {
         PixelPoints px = pixelPoints(32, Point3(0.3f * float(pixel % 5) - 0.6f, 0.2f, 0.f), 0.3f,
                                      pixel % 2 ? 1.5f : 0.3f, -1, uint64_t(300 + pixel));
-        for (size_t i = 0; i < px.points.size(); ++i) px.points[i].sp.instant = uint16_t((i * 5 + pixel) % instants);
+        for (size_t i = 0; i < px.points.size(); ++i)
+            px.points[i].sp.instant = uint16_t((i * 5 + pixel) % instants);
         GatherTree tree;
         tree.build(px.points, &cube, 2.5f, 9);
         ASSERT_TRUE(tree.multiInstant());
@@ -375,10 +378,12 @@ TEST(PairBound, TimedIntensityTermIsExactAndTheBoundDominates) {
                                                 term.luminance());
                     ClusterInfo info = lt.info(l, vpls);
                     info.intensity = RGB(1.f);
-                    float bound = pairErrorBound(tree.box(g), w, tree.texels(g), cube, info, VPLKind(k), vpls.minDist2);
+                    float bound =
+                        pairErrorBound(tree.box(g), w, tree.texels(g), cube, info, VPLKind(k), vpls.minDist2);
                     ++checked;
                     if (!(exact <= bound * (1 + 1e-4) + 1e-12) && ++violations <= 5)
-                        ADD_FAILURE() << "pixel " << pixel << " kind " << k << ": exact " << exact << " > bound " << bound;
+                        ADD_FAILURE() << "pixel " << pixel << " kind " << k << ": exact " << exact << " > bound "
+                                      << bound;
                 }
         }
     }

@@ -106,7 +106,8 @@ TEST(MdlcRender, DefaultsStayWithinTwoPercentOfVplAndWithinTheErrorBound) {
 TEST(MdlcRender, MovingSceneMeetsItsInstantsLightsOnly) {
     const std::string vplSpec = "vpl \"integer vpls\" [4000] \"string gatherscope\" \"pixel\"";
     RenderResult vpl = renderCornell(vplSpec, 16, 24, true);
-    RenderResult cuts = renderCornell("lightcuts \"integer vpls\" [4000] \"string gatherscope\" \"pixel\"", 16, 24, true);
+    RenderResult cuts =
+        renderCornell("lightcuts \"integer vpls\" [4000] \"string gatherscope\" \"pixel\"", 16, 24, true);
     RenderResult mdlc = renderCornell("mdlc \"integer vpls\" [4000]", 16, 24, true);
     EXPECT_EQ(vpl.stats.number("time_instants"), 16);
     EXPECT_EQ(mdlc.stats.number("time_instants"), 16);
@@ -116,7 +117,8 @@ TEST(MdlcRender, MovingSceneMeetsItsInstantsLightsOnly) {
     int withinMdlc = 0, withinCuts = 0, outsideBound = 0;
     for (int y = 0; y < 24; ++y)
         for (int x = 0; x < 24; ++x) {
-            float a = luminanceAt(mdlc.image, x, y), b = luminanceAt(vpl.image, x, y), c = luminanceAt(cuts.image, x, y);
+            float a = luminanceAt(mdlc.image, x, y), b = luminanceAt(vpl.image, x, y),
+                  c = luminanceAt(cuts.image, x, y);
             float tolerance = 0.02f * std::max(b, 1e-3f * float(mean));
             withinMdlc += std::abs(a - b) <= tolerance;
             withinCuts += std::abs(c - b) <= tolerance;
@@ -142,7 +144,8 @@ TEST(MdlcRender, MovingSceneMeetsItsInstantsLightsOnly) {
         return n;
     };
     int movingChanged = changed(true), staticChanged = changed(false);
-    printf("pixels changed by more than 10%%: moving %d, static %d of %d\n", movingChanged, staticChanged, 24 * 24);
+    printf("pixels changed by more than 10%%: moving %d, static %d of %d\n", movingChanged, staticChanged,
+           24 * 24);
     EXPECT_GT(movingChanged, 20);
     EXPECT_GT(movingChanged, 4 * staticChanged);
     // A static scene left at the automatic choice has one instant.

@@ -108,6 +108,26 @@ TEST(SceneLoader, IntegratorSpecParsesLikeADirective) {
     EXPECT_THROW(parseIntegratorSpec("path WorldBegin"), SceneError);
 }
 
+// --integrator replaces the file's Integrator directive whole: a note at that directive names the parameters it
+// drops; a directive without parameters gets none.
+TEST(SceneLoader, IntegratorOverrideNamesTheParametersItDrops) {
+    SceneOverrides ov;
+    ov.integrator = parseIntegratorSpec("path");
+    setWarningsQuiet(false);
+    auto load = [&](const std::string& directive) {
+        testing::internal::CaptureStderr();
+        auto scene = loadSceneFromString(directive + kHeader, ov);
+        EXPECT_EQ(scene->integrator.name, "path");
+        EXPECT_FALSE(scene->integrator.params.parameters().size());
+        return testing::internal::GetCapturedStderr();
+    };
+    std::string note = load("Integrator \"path\"\n  \"integer maxdepth\" [65] \"bool regularize\" true\n");
+    EXPECT_NE(note.find("<string>:1:"), std::string::npos) << note;
+    EXPECT_NE(note.find("\"maxdepth\", \"regularize\""), std::string::npos) << note;
+    EXPECT_NE(note.find("--integrator path"), std::string::npos) << note;
+    EXPECT_EQ(load("Integrator \"volpath\"\n"), "");
+}
+
 TEST(SceneLoader, IncludedFileErrorsNameTheIncludedFile) {
     std::string dir = ::testing::TempDir();
     {

@@ -127,8 +127,8 @@ TEST(VPLSettings, DefaultsAndEveryParameter) {
     EXPECT_EQ(d.seed, 0);
     EXPECT_EQ(d.timeInstants, 0);
     ParsedParameterVector params = {intParam("vpls", 500, 3), intParam("maxdepth", 1, 4),
-                                     floatParam("mindist", 0.f, 5), intParam("vplseed", 7, 6),
-                                     intParam("timeinstants", 8, 7)};
+                                    floatParam("mindist", 0.f, 5), intParam("vplseed", 7, 6),
+                                    intParam("timeinstants", 8, 7)};
     VPLSettings s = readSettings<VPLSettings>(ParameterDictionary(params, kLoc));
     EXPECT_EQ(settingsText(s), "vpls 500 maxdepth 1 mindist 0 vplseed 7 timeinstants 8 gatherscope sample");
 }
