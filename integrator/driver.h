@@ -17,6 +17,7 @@
 #include "integrator/lightcut.h"
 #include "integrator/many_light_host.h"
 #include "integrator/mdlc.h"
+#include "integrator/mrcs.h"
 #include "integrator/vpl_generator.h"
 
 namespace lc {
@@ -129,5 +130,9 @@ std::unique_ptr<ManyLightIntegrator> makeLightcutsIntegrator(const VPLSettings& 
 // scope Pixel. mdlc_integrator.cpp.
 std::unique_ptr<ManyLightIntegrator> makeMdlcIntegrator(const VPLSettings& vplSettings,
                                                         const MdlcSettings& settings);
+// `mrcs`: matrix row-column sampling (Hasan et al. 2007) over the whole image's gather points; always scope
+// Image. mrcs_integrator.cpp.
+std::unique_ptr<ManyLightIntegrator> makeMrcsIntegrator(const VPLSettings& vplSettings,
+                                                        const MrcsSettings& settings);
 
 }  // namespace lc

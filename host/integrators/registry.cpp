@@ -13,6 +13,8 @@ const std::vector<IntegratorInfo>& integratorRegistry() {
         {"lightcuts", "lightcuts over virtual point lights (Walter et al. 2005)", createLightcutsIntegrator},
         {"mdlc", "multidimensional lightcuts: one cut per pixel over its gather points (Walter et al. 2006)",
          createMdlcIntegrator},
+        {"mrcs", "matrix row-column sampling: sampled rows, clustered columns over the image (Hasan et al. 2007)",
+         createMrcsIntegrator},
     };
     return registry;
 }

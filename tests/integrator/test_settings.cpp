@@ -8,6 +8,7 @@
 
 #include "integrator/lightcut.h"
 #include "integrator/mdlc.h"
+#include "integrator/mrcs.h"
 #include "integrator/vpl_generator.h"
 
 using namespace lc;
@@ -70,6 +71,7 @@ TEST(Settings, DocumentationTablesMatchTheSettings) {
     expectDocumented("docs/lightcuts.md", rows);
     // mdlc's own parameters (its VPL parameters are those of docs/lightcuts.md).
     expectDocumented("docs/mdlc.md", parameterTable<MdlcSettings>());
+    expectDocumented("docs/mrcs.md", parameterTable<MrcsSettings>());
 }
 
 TEST(Settings, DefaultsAreTheStructsInitialValues) {
@@ -78,6 +80,8 @@ TEST(Settings, DefaultsAreTheStructsInitialValues) {
     EXPECT_EQ(settingsText(LightcutSettings{}),
               "maxerror 0.02 maxcutsize 1000 minerror 0.0001 treebuilder bottomup representative central treeseed "
               "vplseed adaptiveshadow 0 occlusionculling true penumbrascale 0.25 estimatelevels 1");
+    EXPECT_EQ(settingsText(MrcsSettings{}), "rows 300 columns 600");
+    EXPECT_FALSE(MrcsSettings{}.validate());
     EXPECT_FALSE(VPLSettings{}.validate());
     EXPECT_FALSE(LightcutSettings{}.validate());
     EXPECT_EQ(settingsText(MdlcSettings{}),

@@ -6,50 +6,10 @@
 #include <cstdio>
 
 #include "host/integrators/integrator.h"
-#include "render_test_util.h"
+#include "many_light_render_util.h"
 
 using namespace lc;
-
-namespace {
-
-// A sphere that moves 0.6 to the right over the shutter, in front of the back wall (motion blur).
-const char* kMovingSphere = R"(
-AttributeBegin
-    Material "diffuse" "rgb reflectance" [0.7 0.7 0.7]
-    Translate -0.4 0.45 0.1
-    ActiveTransform EndTime
-    Translate 0.6 0 0
-    ActiveTransform All
-    Shape "sphere" "float radius" [0.3]
-AttributeEnd
-)";
-
-RenderResult renderCornell(const std::string& integrator, int spp, int resolution, bool moving = false) {
-    SceneOverrides ov;
-    ov.spp = spp;
-    ov.xResolution = ov.yResolution = resolution;
-    ov.integrator = parseIntegratorSpec(integrator);
-    std::string scene = test::cornellBoxText();
-    scene.insert(scene.find("WorldBegin"), "PixelFilter \"gaussian\"\n");  // weights that differ between samples
-    if (moving) scene += kMovingSphere;
-    RenderOptions opt;
-    opt.quiet = true;
-    opt.nThreads = 2;
-    return renderScene(*loadSceneFromString(scene, ov, "scenes/cornell-box"), opt);
-}
-
-float luminanceAt(const Image& img, int x, int y) {
-    return RGB(img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)).luminance();
-}
-
-int channelOf(const Image& img, const std::string& name) {
-    for (int c = 0; c < img.channels(); ++c)
-        if (img.channelNames[size_t(c)] == name) return c;
-    ADD_FAILURE() << "no channel " << name;
-    return 0;
-}
-
-}  // namespace
+using namespace lc::test;
 
 TEST(MdlcRender, RefinedToTheLeavesItIsVplAtTheSameGatherPoints) {
     RenderResult vpl = renderCornell("vpl \"integer vpls\" [1500] \"string gatherscope\" \"pixel\"", 4, 20);
@@ -58,14 +18,7 @@ TEST(MdlcRender, RefinedToTheLeavesItIsVplAtTheSameGatherPoints) {
         "\"float minerror\" [0]",
         4, 20);
     ASSERT_GT(test::meanRGB(vpl.image).luminance(), 0.01f);
-    double worst = 0;
-    for (int y = 0; y < 20; ++y)
-        for (int x = 0; x < 20; ++x)
-            for (int c = 0; c < 3; ++c) {
-                double a = vpl.image.at(x, y, c), b = mdlc.image.at(x, y, c);
-                worst = std::max(worst, std::abs(a - b) / std::max({a, b, 1e-6}));
-            }
-    EXPECT_LT(worst, 1e-4);
+    EXPECT_LT(worstRelativeDifference(vpl.image, mdlc.image), 1e-4);
     EXPECT_EQ(vpl.stats.number("shading_points"), mdlc.stats.number("shading_points"));
     EXPECT_EQ(mdlc.stats.number("gather_points_per_pixel") * 400, mdlc.stats.number("shading_points"));
 }
@@ -152,22 +105,6 @@ TEST(MdlcRender, MovingSceneMeetsItsInstantsLightsOnly) {
     EXPECT_EQ(renderCornell(vplSpec, 1, 8).stats.number("time_instants"), 1);
 }
 
-namespace {
-// The error of creating the integrator of `directive` (an Integrator line) on a small scene; fails the test if
-// it is created.
-SceneError integratorError(const std::string& directive) {
-    const char* header = "Film \"rgb\" \"integer xresolution\" [8] \"integer yresolution\" [8]\n"
-                         "Camera \"perspective\"\nWorldBegin\n";
-    auto scene = loadSceneFromString(directive + header, SceneOverrides{});
-    try {
-        createIntegrator(scene->integrator, *scene);
-    } catch (const SceneError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "expected an error for " << directive;
-    return SceneError(FileLoc{}, "");
-}
-}  // namespace
 
 TEST(MdlcRender, BadParametersAreErrorsAtTheirLine) {
     SceneError e = integratorError("Integrator \"mdlc\"\n  \"string gatherscope\" \"sample\"\n");

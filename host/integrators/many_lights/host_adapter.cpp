@@ -1,5 +1,7 @@
 #include "host/integrators/many_lights/host_adapter.h"
 
+#include <unistd.h>
+
 #include <array>
 #include <cstring>
 
@@ -439,13 +441,35 @@ std::unique_ptr<Integrator> createLightcutsIntegrator(const ParameterDictionary&
     return std::make_unique<ManyLightPixelIntegrator>(scene, makeLightcutsIntegrator(vs, ls));
 }
 
+// A method of one gather scope: a "gatherscope" that names another is an error at its line ("of " + why).
+static void requireScope(const ParameterDictionary& params, const VPLSettings& vs, GatherScope only,
+                         const std::string& why) {
+    if (params.has("gatherscope") && vs.gatherScope != only)
+        errorAt(params.locationOf("gatherscope"), "\"gatherscope\" of " + why);
+}
+
 std::unique_ptr<Integrator> createMdlcIntegrator(const ParameterDictionary& params, const Scene& scene) {
     VPLSettings vs = readSettings<VPLSettings>(params);
-    if (params.has("gatherscope") && vs.gatherScope != GatherScope::Pixel)
-        errorAt(params.locationOf("gatherscope"),
-                "\"gatherscope\" of mdlc can only be \"pixel\": its cut spans a pixel's gather points");
+    requireScope(params, vs, GatherScope::Pixel,
+                 "mdlc can only be \"pixel\": its cut spans a pixel's gather points");
     MdlcSettings ms = readSettings<MdlcSettings>(params);
     return std::make_unique<ManyLightPixelIntegrator>(scene, makeMdlcIntegrator(vs, ms));
+}
+
+std::unique_ptr<Integrator> createMrcsIntegrator(const ParameterDictionary& params, const Scene& scene) {
+    VPLSettings vs = readSettings<VPLSettings>(params);
+    requireScope(params, vs, GatherScope::Image,
+                 "mrcs can only be \"image\": its rows and columns span the image");
+    MrcsSettings ms = readSettings<MrcsSettings>(params);
+    // The reduced matrix (rows x VPLs, RGB) must fit: refused up front, at the rows.
+    double bytes = double(ms.rows) * double(vs.vplCount) * double(sizeof(RGB));
+    double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    if (physical > 0 && bytes > 0.5 * physical)
+        errorAt(params.has("rows") ? params.locationOf("rows") : params.locationOf("vpls"),
+                "mrcs's reduced matrix of " + std::to_string(ms.rows) + " rows x " + std::to_string(vs.vplCount) +
+                    " VPLs needs " + std::to_string(int(bytes / (1 << 20))) + " MiB, more than half of this " +
+                    "machine's " + std::to_string(int(physical / (1 << 20))) + " MiB");
+    return std::make_unique<ManyLightPixelIntegrator>(scene, makeMrcsIntegrator(vs, ms));
 }
 
 }  // namespace lc

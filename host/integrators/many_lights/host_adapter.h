@@ -115,5 +115,7 @@ std::unique_ptr<Integrator> createVPLIntegrator(const ParameterDictionary& param
 std::unique_ptr<Integrator> createLightcutsIntegrator(const ParameterDictionary& params, const Scene& scene);
 // Integrator "mdlc" (Walter et al. 2006): per pixel only, so "gatherscope" may only say "pixel".
 std::unique_ptr<Integrator> createMdlcIntegrator(const ParameterDictionary& params, const Scene& scene);
+// Integrator "mrcs" (Hasan et al. 2007): per image only, so "gatherscope" may only say "image".
+std::unique_ptr<Integrator> createMrcsIntegrator(const ParameterDictionary& params, const Scene& scene);
 
 }  // namespace lc

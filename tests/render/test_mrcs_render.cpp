@@ -1,0 +1,50 @@
+// Integrator "mrcs" in the bundled host: with every lit pixel a row and a column per light it renders what vpl
+// renders over the same gather points (gatherscope image); at its defaults the image's mean stays that of vpl;
+// bad parameters are errors at their line.
+#include <cmath>
+
+#include "many_light_render_util.h"
+
+using namespace lc;
+using namespace lc::test;
+
+TEST(MrcsRender, EveryRowAndAColumnPerLightIsVplAtTheSameGatherPoints) {
+    RenderResult vpl = renderCornell("vpl \"integer vpls\" [1500] \"string gatherscope\" \"image\"", 4, 20);
+    RenderResult mrcs =
+        renderCornell("mrcs \"integer vpls\" [1500] \"integer rows\" [1000] \"integer columns\" [5000]", 4, 20);
+    ASSERT_GT(test::meanRGB(vpl.image).luminance(), 0.01f);
+    EXPECT_LT(worstRelativeDifference(vpl.image, mrcs.image), 1e-4);
+    EXPECT_EQ(mrcs.stats.number("shading_points"), vpl.stats.number("shading_points"));
+    // Every lit pixel a row; the lights that reach none of them are the zero columns.
+    EXPECT_EQ(mrcs.stats.number("columns") + mrcs.stats.number("zero_columns"), mrcs.stats.number("vpl_count"));
+}
+
+// At the defaults (fewer VPLs), on the Cornell box at 4 samples per pixel: the mean is vpl's, the pixels near it
+// (measured: relative RMSE 0.019 here; the limit is twice that), and far fewer shadow rays than vpl casts.
+TEST(MrcsRender, DefaultsKeepTheMeanAndCastFarFewerRays) {
+    RenderResult vpl = renderCornell("vpl \"integer vpls\" [4000] \"string gatherscope\" \"image\"", 4, 32);
+    RenderResult mrcs = renderCornell("mrcs \"integer vpls\" [4000]", 4, 32);
+    double mean = test::meanRGB(vpl.image).luminance(), se = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x)
+            se += std::pow(luminanceAt(mrcs.image, x, y) - luminanceAt(vpl.image, x, y), 2);
+    double relRmse = std::sqrt(se / (32 * 32)) / mean;
+    printf("mrcs defaults: mean %.5f vs vpl %.5f, relative RMSE %.4f\n", test::meanRGB(mrcs.image).luminance(),
+           mean, relRmse);
+    EXPECT_NEAR(test::meanRGB(mrcs.image).luminance(), mean, 0.01 * mean);
+    EXPECT_LT(relRmse, 0.04);
+    EXPECT_EQ(mrcs.stats.number("rows"), 300);
+    EXPECT_LE(mrcs.stats.number("columns"), 600);
+    EXPECT_LT(mrcs.stats.number("shadow_rays"), 0.5 * vpl.stats.number("shadow_rays"));
+}
+
+TEST(MrcsRender, BadParametersAreErrorsAtTheirLine) {
+    SceneError e = integratorError("Integrator \"mrcs\"\n  \"string gatherscope\" \"pixel\"\n");
+    EXPECT_NE(e.message().find("gatherscope"), std::string::npos) << e.message();
+    EXPECT_EQ(e.location().line, 2);
+    e = integratorError("Integrator \"mrcs\" \"integer columns\" [0]\n");
+    EXPECT_NE(e.message().find("columns"), std::string::npos) << e.message();
+    e = integratorError("Integrator \"mrcs\"\n \"integer vpls\" [1000000]\n \"integer rows\" [2000000000]\n");
+    EXPECT_NE(e.message().find("MiB"), std::string::npos) << e.message();
+    EXPECT_EQ(e.location().line, 3);
+}
