@@ -467,8 +467,8 @@ std::unique_ptr<Integrator> createMrcsIntegrator(const ParameterDictionary& para
     if (physical > 0 && bytes > 0.5 * physical)
         errorAt(params.has("rows") ? params.locationOf("rows") : params.locationOf("vpls"),
                 "mrcs's reduced matrix of " + std::to_string(ms.rows) + " rows x " + std::to_string(vs.vplCount) +
-                    " VPLs needs " + std::to_string(int(bytes / (1 << 20))) + " MiB, more than half of this " +
-                    "machine's " + std::to_string(int(physical / (1 << 20))) + " MiB");
+                    " VPLs needs " + std::to_string((long long)(bytes / (1 << 20))) + " MiB, more than half of " +
+                    "this machine's " + std::to_string((long long)(physical / (1 << 20))) + " MiB");
     return std::make_unique<ManyLightPixelIntegrator>(scene, makeMrcsIntegrator(vs, ms));
 }
 
