@@ -15,6 +15,7 @@ namespace lc {
 std::optional<SettingError> MrcsSettings::validate() const {
     if (rows < 1) return SettingError{"rows", "\"rows\" must be >= 1"};
     if (columns < 1) return SettingError{"columns", "\"columns\" must be >= 1"};
+    if (nearLights < 0) return SettingError{"nearlights", "\"nearlights\" must be >= 0"};
     return std::nullopt;
 }
 
@@ -27,6 +28,23 @@ double dot(const float* a, const float* b, size_t n) {
     double s = 0;
     for (size_t k = 0; k < n; ++k) s += double(a[k]) * double(b[k]);
     return s;
+}
+
+// The dot products of up to 4 columns with x, in float: the sampling phase's inner loop (centres x columns x
+// 3 rows multiply-adds), vectorised, each pass over x serving 4 columns. Float is enough to pick the nearest
+// centre; the costs themselves are summed in double.
+void dots4(const ReducedMatrix& m, const uint32_t* lights, size_t n, const float* x, size_t n3, float out[4]) {
+    const float* c[4];
+    for (size_t k = 0; k < 4; ++k) c[k] = flat(m, lights[std::min(k, n - 1)]);
+    float s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3)
+    for (size_t q = 0; q < n3; ++q) {
+        s0 += c[0][q] * x[q];
+        s1 += c[1][q] * x[q];
+        s2 += c[2][q] * x[q];
+        s3 += c[3][q] * x[q];
+    }
+    out[0] = s0, out[1] = s1, out[2] = s2, out[3] = s3;
 }
 
 // What the splits and costs of a set of columns need: sum of w and the summed column.
@@ -84,14 +102,19 @@ std::vector<std::vector<uint32_t>> sampleClusters(const ReducedMatrix& m, const 
         centreProbability.push_back(std::max(alpha[j] / alphaSum, 1e-300));
     }
     std::vector<uint32_t> nearest(live.size());
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, live.size()), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t j = r.begin(); j < r.end(); ++j) {
-            uint32_t i = live[j];
-            double best = INFINITY;
-            for (uint32_t c = 0; c < centres.size(); ++c) {
-                double d = (norms[i] * norms[centres[c]] - dot(flat(m, i), flat(m, centres[c]), n3)) /
-                           centreProbability[c];
-                if (d < best) best = d, nearest[j] = c;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, live.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+        std::vector<double> best(r.size(), INFINITY);
+        for (size_t c = 0; c < centres.size(); ++c) {
+            const float* x = flat(m, centres[c]);
+            const double wc = norms[centres[c]], pc = centreProbability[c];
+            for (size_t j = r.begin(); j < r.end(); j += 4) {
+                const size_t n = std::min<size_t>(4, r.end() - j);
+                float d4[4];
+                dots4(m, &live[j], n, x, n3, d4);
+                for (size_t k = 0; k < n; ++k) {
+                    double d = (norms[live[j + k]] * wc - double(d4[k])) / pc;
+                    if (d < best[j + k - r.begin()]) best[j + k - r.begin()] = d, nearest[j + k] = uint32_t(c);
+                }
             }
         }
     });

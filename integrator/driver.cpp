@@ -101,7 +101,7 @@ struct PointAovs final : AovSink {
 }  // namespace
 
 void ManyLightIntegrator::shadeImage(const ManyLightHost& host, const std::vector<GatherBuffer>& buffers,
-                                     std::vector<RGB>* sums, std::vector<float>* aovSums) const {
+                                     const PixelGrid&, std::vector<RGB>* sums, std::vector<float>* aovSums) const {
     const size_t nAovs = aovs().size();
     for (const GatherBuffer& b : buffers) {
         const size_t n = b.points.size();

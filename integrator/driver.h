@@ -43,6 +43,12 @@ class StatsSink {
     virtual void array(const std::string& name, const std::vector<double>& values) = 0;
 };
 
+// The pixels of an image as a host indexes them for shadeImage: pixel p = y * width + x of a width x height
+// grid. A host whose indices form no grid passes {pixel count, 1}.
+struct PixelGrid {
+    int width = 0, height = 0;
+};
+
 class ManyLightIntegrator {
   public:
     virtual ~ManyLightIntegrator();
@@ -78,9 +84,9 @@ class ManyLightIntegrator {
     virtual RGB shadePixel(const ManyLightHost& host, const GatherBuffer& pixel, int thread, AovSink* aovs) const;
     // Scope Image: the same sum for every pixel of the image at once, (*sums)[p] for the points with pixel p, from
     // buffers gathered by any number of threads, and the AOVs' sums in (*aovSums)[p * aovs().size() + channel].
-    // Shades in parallel (TBB).
+    // `grid` says where the pixels are (mrcs draws its rows from 2-D blocks of it). Shades in parallel (TBB).
     virtual void shadeImage(const ManyLightHost& host, const std::vector<GatherBuffer>& buffers,
-                            std::vector<RGB>* sums, std::vector<float>* aovSums) const;
+                            const PixelGrid& grid, std::vector<RGB>* sums, std::vector<float>* aovSums) const;
     void reportStats(StatsSink& out) const;
 
     const VPLSet& vpls() const { return vpls_; }

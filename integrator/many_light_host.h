@@ -112,6 +112,15 @@ struct EmissionRay {
     float time = 0;
 };
 
+// One shadow segment of a batch (ManyLightHost::transmittances): from sp to the point q, or, when `toward`,
+// from sp along the unit direction w to infinity.
+struct ShadowSegment {
+    const ShadingPoint* sp = nullptr;
+    Point3 q;
+    Vec3 w;
+    bool toward = false;
+};
+
 class ManyLightHost {
   public:
     virtual ~ManyLightHost() = default;
@@ -162,6 +171,15 @@ class ManyLightHost {
     virtual RGB transmittance(const ShadingPoint& sp, const Point3& q) const = 0;
     // Of the ray from sp toward direction w, to infinity.
     virtual RGB transmittanceToward(const ShadingPoint& sp, const Vec3& w) const = 0;
+    // The transmittance of n segments at once, out[k] for segments[k]: what transmittance() and
+    // transmittanceToward() give, for callers with many coherent rays (mrcs's columns: one light against
+    // neighbouring points), which a host may trace as packets or streams. The default asks one by one.
+    virtual void transmittances(const ShadowSegment* segments, size_t n, RGB* out) const {
+        for (size_t k = 0; k < n; ++k) {
+            const ShadowSegment& s = segments[k];
+            out[k] = s.toward ? transmittanceToward(*s.sp, s.w) : transmittance(*s.sp, s.q);
+        }
+    }
     // transmittance(sp, q), and when the segment is blocked by an opaque triangle, that triangle and the origin
     // of the ray it blocked (true in *found): lightcuts then tests whole clusters against it
     // (bounds/visibility_bounds.h), optionally with the disc of the triangle's mesh around it (blocker->patch,

@@ -19,10 +19,14 @@ namespace lc {
 struct MrcsSettings {
     int rows = 300;
     int columns = 600;
+    int nearLights = 64;
     template <class Self, class Visitor>
     static void describe(Self& s, Visitor& v) {
-        v.integer("rows", s.rows, "pixels shaded by every VPL (one per band of the image): the reduced matrix");
+        v.integer("rows", s.rows, "pixels shaded by every VPL (one per block of the image): the reduced matrix");
         v.integer("columns", s.columns, "clusters of lights, each rendered over the image by one representative");
+        v.integer("nearlights", s.nearLights,
+                  "VPLs computed exactly at each point, on average: those within the radius that holds this many "
+                  "around the rows' points (0: none)");
     }
     std::optional<SettingError> validate() const;
 };

@@ -52,6 +52,17 @@ RGB vplTransmittance(const VPL& v, const ShadingPoint& sp, const ManyLightHost& 
     return host.transmittance(sp, v.p);
 }
 
+ShadowSegment vplShadowSegment(const VPL& v, const ShadingPoint& sp) {
+    ShadowSegment s;
+    s.sp = &sp;
+    s.toward = v.kind == VPLKind::Directional;
+    if (s.toward)
+        s.w = -v.n;
+    else
+        s.q = v.p;
+    return s;
+}
+
 namespace {
 
 // VPLs at emitter points (area: oriented, cosine; infinite: directional) and the delta lights.

@@ -61,5 +61,7 @@ VPLSet generateVPLs(const ManyLightHost& host, const VPLSettings& settings);
 RGB vplUnshadowed(const VPL& vpl, const ShadingPoint& sp, float minDist2);
 // Transmittance from a shading point to one VPL (0 or 1 without media).
 RGB vplTransmittance(const VPL& vpl, const ShadingPoint& sp, const ManyLightHost& host);
+// The segment whose transmittance that is, for batches (ManyLightHost::transmittances).
+ShadowSegment vplShadowSegment(const VPL& vpl, const ShadingPoint& sp);
 
 }  // namespace lc

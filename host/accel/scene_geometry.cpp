@@ -434,6 +434,64 @@ bool SceneGeometry::occluded(const Ray& ray, float tMax) const {
     return r.tfar < 0;  // Embree sets tfar to -inf on a hit
 }
 
+namespace {
+
+// An Embree packet of N rays from rays[0, n) (n <= N; the rest invalid).
+template <int N, class TimeMap>
+void occludedPacket(RTCScene scene, RTCIntersectContext* context, const Ray* rays, const float* tMax, size_t n,
+                    const TimeMap& embreeTime, bool* hit) {
+    alignas(64) RTCRayNt<N> r;
+    alignas(64) int valid[N];
+    for (size_t k = 0; k < size_t(N); ++k) {
+        valid[k] = k < n && tMax[k] > 0 ? -1 : 0;
+        if (!valid[k]) continue;
+        const Ray& ray = rays[k];
+        r.org_x[k] = ray.o.x, r.org_y[k] = ray.o.y, r.org_z[k] = ray.o.z, r.tnear[k] = 0;
+        r.dir_x[k] = ray.d.x, r.dir_y[k] = ray.d.y, r.dir_z[k] = ray.d.z, r.time[k] = embreeTime(ray.time);
+        r.tfar[k] = tMax[k], r.mask[k] = ~0u, r.id[k] = 0, r.flags[k] = 0;
+    }
+    if constexpr (N == 8)
+        rtcOccluded8(valid, scene, context, reinterpret_cast<RTCRay8*>(&r));
+    else
+        rtcOccluded16(valid, scene, context, reinterpret_cast<RTCRay16*>(&r));
+    for (size_t k = 0; k < n; ++k) hit[k] = valid[k] && r.tfar[k] < 0;
+}
+
+}  // namespace
+
+void SceneGeometry::occludedMany(const Ray* rays, const float* tMax, size_t n, bool* hit, RayBatch how) const {
+    const Impl& im = *impl_;
+    if (how == RayBatch::Packet16 && !rtcGetDeviceProperty(im.device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED))
+        how = RayBatch::Packet8;
+    if (im.hasAlpha || how == RayBatch::Single) {
+        for (size_t k = 0; k < n; ++k) hit[k] = occluded(rays[k], tMax[k]);
+        return;
+    }
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    auto time = [&im](float t) { return im.embreeTime(t); };
+    if (how == RayBatch::Packet8 || how == RayBatch::Packet16) {
+        const size_t width = how == RayBatch::Packet8 ? 8 : 16;
+        for (size_t b = 0; b < n; b += width) {
+            if (width == 8)
+                occludedPacket<8>(im.scene, &context, rays + b, tMax + b, std::min(width, n - b), time, hit + b);
+            else
+                occludedPacket<16>(im.scene, &context, rays + b, tMax + b, std::min(width, n - b), time, hit + b);
+        }
+        return;
+    }
+    constexpr size_t kChunk = 64;
+    alignas(16) RTCRay stream[kChunk];
+    for (size_t b = 0; b < n; b += kChunk) {
+        const size_t m = std::min(kChunk, n - b);
+        for (size_t k = 0; k < m; ++k)
+            setEmbreeRay(stream[k], rays[b + k], std::max(tMax[b + k], 0.f), im.embreeTime(rays[b + k].time));
+        rtcOccluded1M(im.scene, &context, stream, unsigned(m), sizeof(RTCRay));
+        for (size_t k = 0; k < m; ++k) hit[b + k] = tMax[b + k] > 0 && stream[k].tfar < 0;
+    }
+}
+
 Bounds3 SceneGeometry::bounds() const {
     Bounds3 b;
     for (const GeomRecord& r : impl_->top)

@@ -55,6 +55,14 @@ class SceneGeometry {
     // Any hit with t in (0, tMax), ignoring nothing but alpha holes (interface surfaces included: callers skip
     // them). Scenes with alpha-masked shapes answer it with intersect(), the others with Embree's any-hit query.
     bool occluded(const Ray& ray, float tMax) const;
+    // occluded() for n rays at once, (*hit)[k] for rays[k] up to tMax[k]: for many coherent rays, such as the
+    // shadow rays of one light toward neighbouring points (mrcs's columns). How they are traced: one by one,
+    // as Embree packets of 8 or 16 (16 where the CPU has it, else 8), or as an Embree ray stream flagged
+    // coherent; bench/shadow_queries.cpp measures them against each other. Scenes with alpha masks trace them
+    // one by one.
+    enum class RayBatch { Single, Packet8, Packet16, Stream };
+    void occludedMany(const Ray* rays, const float* tMax, size_t n, bool* hit,
+                      RayBatch how = RayBatch::Stream) const;
     Bounds3 bounds() const;
     size_t primitiveCount() const;
 

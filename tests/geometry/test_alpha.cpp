@@ -67,6 +67,24 @@ double shareReachingTop(const SceneGeometry& scene, int n) {
 
 }  // namespace
 
+TEST(AlphaCutouts, BatchedShadowRaysSeeTheHoles) {
+    // A hole where x < 0.5: a batch of shadow rays gives occluded()'s answers.
+    SceneGeometry scene;
+    scene.addShape(squareAt(0), withAlpha(std::make_shared<HalfAlpha>()));
+    scene.commit();
+    std::vector<Ray> rays;
+    std::vector<float> tMax;
+    for (int i = 0; i < 37; ++i) {
+        rays.push_back(upAt((float(i) + 0.5f) / 37.f, 0.4f));
+        tMax.push_back(kInfinity);
+    }
+    bool hit[37];
+    scene.occludedMany(rays.data(), tMax.data(), rays.size(), hit);
+    for (size_t k = 0; k < rays.size(); ++k) EXPECT_EQ(hit[k], scene.occluded(rays[k], kInfinity)) << k;
+    EXPECT_FALSE(hit[0]);
+    EXPECT_TRUE(hit[36]);
+}
+
 TEST(AlphaCutouts, ZeroAlphaIsInvisibleToBothQueries) {
     SceneGeometry scene;
     scene.addShape(squareAt(0), withAlpha(std::make_shared<ConstantAlpha>(0.f)));

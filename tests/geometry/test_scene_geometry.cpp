@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
@@ -240,6 +242,44 @@ TEST(SceneGeometry, RotatingInstanceHitsAreConsistent) {
         EXPECT_GE(dot(si.ns, si.ng), 0.f);
     }
     EXPECT_GT(hits, 100);
+}
+
+TEST(SceneGeometry, BatchedShadowRaysAgreeWithSingleOnes) {
+    // A static sphere and squares, a moving sphere and an instanced square: every way of tracing a batch gives
+    // occluded()'s answer for every ray, including empty segments and batches of no packet's width.
+    SceneGeometry scene;
+    scene.addShape(unitSphere(), {});
+    scene.addShape(unitSquare(translate({-2, -2, 2})), {});
+    scene.addAnimatedShape(unitSphere(), {}, {translate({3, 0, 0}), translate({3, 3, 0}), 0, 1});
+    int obj = scene.createObject("square");
+    scene.addShapeToObject(obj, unitSquare(), {});
+    scene.addObjectInstance(obj, still(translate({0, 3, -1})));
+    scene.commit();
+    RNG rng(5);
+    const size_t n = 1000 + 3;
+    std::vector<Ray> rays;
+    std::vector<float> tMax;
+    std::vector<bool> expected;
+    for (size_t k = 0; k < n; ++k) {
+        Point3 o(-4 + 10 * rng.uniform(), -4 + 10 * rng.uniform(), 6),
+            q(-3 + 8 * rng.uniform(), -3 + 8 * rng.uniform(), -2);
+        rays.push_back(makeRay(o, q - o, rng.uniform()));
+        rays.back().d = q - o;  // segment o -> q at t in (0, 1)
+        float t = k % 50 == 0 ? 0.f : k % 7 == 0 ? kInfinity : 0.2f + 0.8f * rng.uniform();
+        tMax.push_back(t);
+        expected.push_back(scene.occluded(rays.back(), t));
+    }
+    size_t blocked = size_t(std::count(expected.begin(), expected.end(), true));
+    EXPECT_GT(blocked, n / 20);  // both answers are common
+    EXPECT_LT(blocked, n - n / 20);
+    using Batch = SceneGeometry::RayBatch;
+    for (Batch how : {Batch::Single, Batch::Packet8, Batch::Packet16, Batch::Stream}) {
+        std::unique_ptr<bool[]> hit(new bool[n]);
+        scene.occludedMany(rays.data(), tMax.data(), n, hit.get(), how);
+        int wrong = 0;
+        for (size_t k = 0; k < n; ++k) wrong += hit[k] != expected[k];
+        EXPECT_EQ(wrong, 0) << "batch kind " << int(how);
+    }
 }
 
 TEST(SceneGeometry, ConcurrentQueriesAgree) {

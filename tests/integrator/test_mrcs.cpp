@@ -3,11 +3,13 @@
 // estimator unbiased over the draws.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "base/rng.h"
 #include "integrator/mrcs.h"
+#include "integrator/near_lights.h"
 
 using namespace lc;
 
@@ -149,4 +151,39 @@ TEST(ColumnClustering, EstimateIsUnbiasedOverTheDraws) {
         double sigma = std::sqrt(std::max(0.0, meanSq[p] - mean[p] * mean[p]) / draws);
         EXPECT_NEAR(mean[p], truth[p], 5 * sigma + 1e-6 * truth[p]) << "pixel " << p;
     }
+}
+
+// The near-light grid (integrator/near_lights.h) finds exactly the positioned lights of the point's instant
+// closer than the radius, each once, at every scale (lights spread over 1e5 radii: cells' keys wrap).
+TEST(NearLightGrid, FindsExactlyTheLightsWithinTheRadius) {
+    RNG rng(11);
+    VPLSet set;
+    set.instants = 2;
+    const float radius = 0.05f;
+    for (int i = 0; i < 4000; ++i) {
+        VPL v;
+        float spread = i % 4 == 0 ? 5000.f : 1.f;  // a quarter spread over 1e5 cells
+        v.p = Point3(spread * rng.uniform(), spread * rng.uniform(), rng.uniform() * 0.3f);
+        v.kind = i % 10 == 0 ? VPLKind::Directional : VPLKind::Omni;
+        v.instant = uint16_t(i % 2);
+        set.lights.push_back(v);
+    }
+    NearLightGrid grid(set, radius);
+    int found = 0;
+    for (int q = 0; q < 300; ++q) {
+        Point3 p = set.lights[size_t(rng.uniform() * 3999)].p + Vec3(0.03f * rng.uniform(), 0.f, 0.f);
+        uint16_t instant = uint16_t(q % 2);
+        std::vector<uint32_t> near;
+        grid.near(p, instant, &near);
+        std::sort(near.begin(), near.end());
+        std::vector<uint32_t> expected;
+        for (uint32_t i = 0; i < set.lights.size(); ++i) {
+            const VPL& v = set.lights[i];
+            if (v.kind != VPLKind::Directional && v.instant == instant && lengthSquared(v.p - p) < radius * radius)
+                expected.push_back(i);
+        }
+        EXPECT_EQ(near, expected) << "query " << q;
+        found += int(near.size());
+    }
+    EXPECT_GT(found, 300);  // the queries do find lights
 }

@@ -38,6 +38,47 @@ TEST(MrcsRender, DefaultsKeepTheMeanAndCastFarFewerRays) {
     EXPECT_LT(mrcs.stats.number("shadow_rays"), 0.5 * vpl.stats.number("shadow_rays"));
 }
 
+// Without local lights the image has the spikes of the representatives near the pixels they light (scaled by
+// their clusters' weight); computing each light exactly within the near radius takes them out, and every ray
+// of that pass is counted.
+TEST(MrcsRender, NearLightsTakeOutTheRepresentativesSpikes) {
+    RenderResult vpl = renderCornell("vpl \"integer vpls\" [4000] \"string gatherscope\" \"image\"", 1, 32);
+    RenderResult none = renderCornell("mrcs \"integer vpls\" [4000] \"integer nearlights\" [0]", 1, 32);
+    RenderResult near = renderCornell("mrcs \"integer vpls\" [4000] \"integer nearlights\" [32]", 1, 32);
+    auto relRmse = [&](const Image& img) {
+        double se = 0;
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 32; ++x) se += std::pow(luminanceAt(img, x, y) - luminanceAt(vpl.image, x, y), 2);
+        return std::sqrt(se / (32 * 32)) / test::meanRGB(vpl.image).luminance();
+    };
+    double without = relRmse(none.image), with = relRmse(near.image);
+    printf("relative RMSE without local lights %.4f, with %.4f\n", without, with);
+    EXPECT_LT(with, 0.5 * without);
+    EXPECT_EQ(none.stats.number("near_light_shadow_rays"), 0);
+    EXPECT_GT(near.stats.number("near_light_radius"), 0);
+    double nearLights = 0;
+    const int channel = channelOf(near.image, "mrcs.nearlights");
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) nearLights += near.image.at(x, y, channel);
+    EXPECT_NEAR(nearLights, near.stats.number("near_light_shadow_rays"),
+                1e-3 * near.stats.number("near_light_shadow_rays"));  // one sample per pixel
+}
+
+// 64 rows on a 32x32 image whose pixels are all lit: 8 bands of 8 blocks of 4x4 pixels, one row drawn in each
+// (AOV mrcs.row), not one per band of scanlines.
+TEST(MrcsRender, RowsAreOnePixelInEachBlockOfTheImage) {
+    RenderResult mrcs = renderCornell("mrcs \"integer vpls\" [500] \"integer rows\" [64]", 1, 32);
+    const int row = channelOf(mrcs.image, "mrcs.row");
+    int blocks[8][8] = {}, rows = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x)
+            if (mrcs.image.at(x, y, row) > 0) ++blocks[y / 4][x / 4], ++rows;
+    EXPECT_EQ(rows, 64);
+    EXPECT_EQ(mrcs.stats.number("rows"), 64);
+    for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 8; ++i) EXPECT_EQ(blocks[j][i], 1) << "block " << i << ", " << j;
+}
+
 TEST(MrcsRender, BadParametersAreErrorsAtTheirLine) {
     SceneError e = integratorError("Integrator \"mrcs\"\n  \"string gatherscope\" \"pixel\"\n");
     EXPECT_NE(e.message().find("gatherscope"), std::string::npos) << e.message();

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 
@@ -301,6 +302,24 @@ RGB HostAdapter::transmittanceToward(const ShadingPoint& sp, const Vec3& w) cons
     return opaqueTransmittance(unoccluded(shadowRayToward(sp, w), kInfinity));
 }
 
+void HostAdapter::transmittances(const ShadowSegment* segments, size_t n, RGB* out) const {
+    if (scene_.hasMedia) return ManyLightHost::transmittances(segments, n, out);
+    constexpr size_t kBatch = 64;
+    Ray rays[kBatch];
+    float tMax[kBatch];
+    bool hit[kBatch];
+    for (size_t b = 0; b < n; b += kBatch) {
+        const size_t m = std::min(kBatch, n - b);
+        for (size_t k = 0; k < m; ++k) {
+            const ShadowSegment& s = segments[b + k];
+            rays[k] = s.toward ? shadowRayToward(*s.sp, s.w) : shadowRay(*s.sp, s.q);
+            tMax[k] = s.toward ? kInfinity : 1 - 1e-4f;
+        }
+        scene_.geometry.occludedMany(rays, tMax, m, hit);
+        for (size_t k = 0; k < m; ++k) out[b + k] = opaqueTransmittance(!hit[k]);
+    }
+}
+
 // --- The module's integrators in the host's camera-sample loop ---
 namespace {
 
@@ -413,7 +432,7 @@ class ManyLightPixelIntegrator final : public PixelIntegrator {
         const PixelBounds& b = ctx.film.bounds();
         std::vector<RGB> sums(size_t(b.area()));
         std::vector<float> aovSums(sums.size() * channels_.size());
-        method_->shadeImage(host_, buffers, &sums, &aovSums);
+        method_->shadeImage(host_, buffers, PixelGrid{b.width(), b.height()}, &sums, &aovSums);
         for (int y = b.y0; y < b.y1; ++y)
             for (int x = b.x0; x < b.x1; ++x) {
                 size_t p = size_t((y - b.y0) * b.width() + (x - b.x0));

@@ -38,6 +38,9 @@ class HostAdapter : public ManyLightHost {
     // 0 or 1: media do not attenuate the many-light integrators' rays yet (their interfaces do not block).
     RGB transmittance(const ShadingPoint& sp, const Point3& q) const override;
     RGB transmittanceToward(const ShadingPoint& sp, const Vec3& w) const override;
+    // As an Embree ray stream flagged coherent where the scene has no media (bench/shadow_queries.cpp: 1.4-2.4x
+    // the single rays' speed on the column rays of mrcs).
+    void transmittances(const ShadowSegment* segments, size_t n, RGB* out) const override;
     RGB transmittanceOrBlocker(const ShadingPoint& sp, const Point3& q, OccluderTriangle* blocker,
                                bool* found) const override;
     RGB transmittanceTowardOrBlocker(const ShadingPoint& sp, const Vec3& w, OccluderTriangle* blocker,

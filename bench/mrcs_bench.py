@@ -1,0 +1,237 @@
+#!/usr/bin/env python3
+"""Matrix row-column sampling (mrcs) against the brute force over the same VPLs and gather points, and against
+lightcuts at equal error (issue 23's targets).
+
+    python3 bench/mrcs_bench.py [--res N] [--vpls N] [--scenes a,b] [--quick] [--reuse] [--no-venv]
+
+Per scene (the Cornell box, killeroo-simple):
+  1. the reference: `vpl` with gatherscope image, which shades exactly mrcs's gather points (one camera sample per
+     pixel); kept in bench/out/mrcs/ and reused while its settings (integrator, resolution, spp, scene, sampler in
+     its stats JSON) are unchanged, since it costs vpls x pixels shadow rays;
+  2. mrcs at its defaults, then as rows and columns vary (time against error);
+  3. lightcuts (per sample, at the same VPLs and samples) at a ladder of maxerror;
+  4. relative RMSE (of luminance, over the mean) and HDR-FLIP of every image against the reference, and the time
+     each method needs to reach a given HDR-FLIP (log-log interpolation between its runs).
+Writes docs/bench/mrcs.md, mrcs.json and the plot mrcs_time_vs_error.png (--quick: bench/out/mrcs-quick/report/).
+The times are each lcrender run's render_seconds (VPL generation, trees, rows and clustering included), the runs
+one after the other in this script. Exit status 0 when everything ran, 2 when something could not run.
+"""
+
+import argparse
+import datetime
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+BENCH_DIR = Path(__file__).resolve().parent
+REPO_ROOT = BENCH_DIR.parent
+sys.path.insert(0, str(BENCH_DIR))
+import lightcuts_bench as lb  # noqa: E402  (venv, git and machine info, the VPL parameters)
+
+SCENES = {
+    "cornell": {"file": "scenes/cornell-box/scene-v4.pbrt", "label": "Cornell box (diffuse)"},
+    "killeroo": {"file": "scenes/killeroos/killeroo-simple.pbrt", "label": "killeroo-simple (glossy, shadows)"},
+}
+MODES = {
+    # (rows, columns) ladders: the columns at the default rows, then the rows at 1200 columns.
+    "full": {"res": 512, "vpls": 100000, "defaults": (300, 600),
+             "ladder": [(300, 300), (300, 1200), (300, 2400), (300, 4800), (100, 1200), (900, 1200),
+                        (900, 4800)],
+             "maxerror": [0.05, 0.02, 0.01]},
+    "quick": {"res": 64, "vpls": 5000, "defaults": (300, 600), "ladder": [(300, 1200), (100, 600)],
+              "maxerror": [0.02]},
+}
+FLIP_TARGETS = [0.05, 0.03, 0.02, 0.01]
+
+
+def mrcs_spec(vpls, rows=None, columns=None):
+    extra = (f' "integer rows" [{rows}]' if rows else "") + (f' "integer columns" [{columns}]' if columns else "")
+    return f"mrcs {lb.vpl_params(vpls)}{extra}"
+
+
+def reference(tools, runner, key, scene, cfg):
+    """vpl over mrcs's gather points, rendered once and reused while its settings stay the same."""
+    spec = f'vpl {lb.vpl_params(cfg["vpls"])} "string gatherscope" "image"'
+    name = f"{key}_vpl_reference"
+    exr, stats = runner.out_dir / f"{name}.exr", runner.out_dir / f"{name}.json"
+    meta_path = runner.out_dir / f"{name}.meta.json"
+    if exr.exists() and stats.exists() and meta_path.exists():
+        st = json.loads(stats.read_text())
+        want = json.loads(meta_path.read_text()).get("want")
+        if want == {"spec": spec, "res": cfg["res"], "scene": str(scene)} and st.get("spp") == 1:
+            tools.log(f"reusing {name} ({st['integrator_settings']}, {st['render_seconds']:.0f} s)")
+            return {"exr": str(exr), "stats": st, "reused": True}
+    run = runner.render(name, scene, spec, cfg["res"], spp=1)
+    meta = json.loads(meta_path.read_text())
+    meta["want"] = {"spec": spec, "res": cfg["res"], "scene": str(scene)}
+    meta_path.write_text(json.dumps(meta, indent=1))
+    return run
+
+
+def scores(tools, exr, ref_rgb):
+    import numpy as np
+    img = tools.read_rgb(exr)
+    yt, yr = tools.luminance(img), tools.luminance(ref_rgb)
+    hdr, _, _ = tools.flip_means(img, ref_rgb)
+    return {"rel_rmse": float(np.sqrt(np.mean((yt - yr) ** 2)) / yr.mean()), "flip_hdr": hdr,
+            "mean_rel_diff": float((yt.mean() - yr.mean()) / yr.mean()),
+            "within_2pct": float(np.mean(np.abs(yt - yr) <= 0.02 * np.maximum(yr, 1e-3 * yr.mean())))}
+
+
+def time_to_reach(runs, target):
+    """Seconds a method needs for HDR-FLIP <= target: log-log interpolation between the runs around it (None when
+    none of its runs gets there; the fastest such run when the target is above all of them)."""
+    pts = sorted((r["seconds"], r["flip_hdr"]) for r in runs)
+    if not any(f <= target for _, f in pts):
+        return None
+    best = min(t for t, f in pts if f <= target)
+    for (t0, f0), (t1, f1) in zip(pts, pts[1:]):
+        if f0 > target >= f1 and f0 > f1 and t1 > t0:
+            s = (math.log(target) - math.log(f0)) / (math.log(f1) - math.log(f0))
+            best = min(best, math.exp(math.log(t0) + s * (math.log(t1) - math.log(t0))))
+    return best
+
+
+def run_scene(tools, runner, key, cfg):
+    scene = REPO_ROOT / SCENES[key]["file"]
+    ref = reference(tools, runner, key, scene, cfg)
+    ref_rgb = tools.read_rgb(ref["exr"])
+    out = {"reference": {"seconds": ref["stats"]["render_seconds"], "shadow_rays": ref["stats"]["shadow_rays"],
+                         "reused": bool(ref.get("reused"))}, "mrcs": [], "lightcuts": []}
+    for rows, columns in [cfg["defaults"]] + cfg["ladder"]:
+        default = (rows, columns) == cfg["defaults"]
+        r = runner.render(f"{key}_mrcs_r{rows}_c{columns}", scene,
+                          mrcs_spec(cfg["vpls"]) if default else mrcs_spec(cfg["vpls"], rows, columns), cfg["res"])
+        st = r["stats"]
+        out["mrcs"].append({"rows": rows, "columns": columns, "default": default, "seconds": st["render_seconds"],
+                            "clusters": st["columns"], "zero_columns": st["zero_columns"],
+                            "reduced_matrix_seconds": st["reduced_matrix_seconds"],
+                            "clustering_seconds": st["clustering_seconds"], "columns_seconds": st["columns_seconds"],
+                            "shadow_rays": st["shadow_rays"], **scores(tools, r["exr"], ref_rgb)})
+    for maxerror in cfg["maxerror"]:
+        spec = f'lightcuts {lb.vpl_params(cfg["vpls"])} "float maxerror" [{maxerror}]'
+        r = runner.render(f"{key}_lightcuts_e{maxerror}", scene, spec, cfg["res"])
+        st = r["stats"]
+        out["lightcuts"].append({"maxerror": maxerror, "seconds": st["render_seconds"],
+                                 "mean_cut_size": st.get("mean_cut_size"), "shadow_rays": st["shadow_rays"],
+                                 **scores(tools, r["exr"], ref_rgb)})
+    out["equal_flip"] = {str(f): {"mrcs": time_to_reach(out["mrcs"], f),
+                                  "lightcuts": time_to_reach(out["lightcuts"], f)} for f in FLIP_TARGETS}
+    return out
+
+
+def plot(results, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    keys = list(results["scenes"])
+    fig, axes = plt.subplots(1, len(keys), figsize=(6 * len(keys), 4.2), squeeze=False)
+    for ax, key in zip(axes[0], keys):
+        s = results["scenes"][key]
+        cols = [r for r in s["mrcs"] if r["rows"] == results["config"]["defaults"][0]]
+        cols.sort(key=lambda r: r["columns"])
+        ax.plot([r["seconds"] for r in cols], [r["flip_hdr"] for r in cols], "o-",
+                label=f"mrcs, {results['config']['defaults'][0]} rows, columns vary")
+        for r in s["mrcs"]:
+            ax.annotate(f"{r['rows']}x{r['columns']}", (r["seconds"], r["flip_hdr"]), fontsize=7)
+        other = [r for r in s["mrcs"] if r not in cols]
+        ax.plot([r["seconds"] for r in other], [r["flip_hdr"] for r in other], "s", label="mrcs, other rows")
+        lc = sorted(s["lightcuts"], key=lambda r: r["seconds"])
+        ax.plot([r["seconds"] for r in lc], [r["flip_hdr"] for r in lc], "^-", label="lightcuts, maxerror varies")
+        for r in lc:
+            ax.annotate(f"{r['maxerror']}", (r["seconds"], r["flip_hdr"]), fontsize=7)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("render seconds (2 threads)")
+        ax.set_ylabel("HDR-FLIP against vpl (same VPLs)")
+        ax.set_title(SCENES[key]["label"])
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def fmt(v, spec=".3f"):
+    return "not reached" if v is None else format(v, spec)
+
+
+def report(results, docs):
+    cfg = results["config"]
+    lines = ["# mrcs bench", "",
+             f"`{results['command']}` at commit {results['git']['commit'][:10]}, {results['started']}, "
+             f"{results['machine'].get('cores', '?')} cores ({results['machine'].get('cpu', '?')}). "
+             f"{cfg['res']}x{cfg['res']}, one sample per pixel, "
+             f"{cfg['vpls']:,} VPLs; errors against `vpl` with gatherscope image (the same VPLs and gather "
+             "points). Relative RMSE: of luminance, over the reference's mean. Times: render_seconds.", ""]
+    for key, s in results["scenes"].items():
+        ref = s["reference"]
+        lines += [f"## {SCENES[key]['label']}", "",
+                  f"Reference: vpl, {ref['shadow_rays']:.3g} shadow rays, {ref['seconds']:.0f} s.", "",
+                  "| method | rows | columns | seconds | rows s | clustering s | columns s | rel. RMSE | HDR-FLIP "
+                  "| within 2% | mean diff |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in s["mrcs"]:
+            lines.append(f"| mrcs{' (defaults)' if r['default'] else ''} | {r['rows']} | {r['columns']} | "
+                         f"{r['seconds']:.1f} | {r['reduced_matrix_seconds']:.1f} | {r['clustering_seconds']:.1f} | "
+                         f"{r['columns_seconds']:.1f} | {r['rel_rmse']:.4f} | {r['flip_hdr']:.4f} | "
+                         f"{100 * r['within_2pct']:.1f}% | {100 * r['mean_rel_diff']:+.2f}% |")
+        for r in s["lightcuts"]:
+            lines.append(f"| lightcuts maxerror {r['maxerror']} | | | {r['seconds']:.1f} | | | | {r['rel_rmse']:.4f} "
+                         f"| {r['flip_hdr']:.4f} | {100 * r['within_2pct']:.1f}% | {100 * r['mean_rel_diff']:+.2f}% |")
+        lines += ["", "Seconds to reach an HDR-FLIP (log-log interpolation between runs):", "",
+                  "| HDR-FLIP | mrcs | lightcuts |", "|---|---|---|"]
+        for f, t in s["equal_flip"].items():
+            lines.append(f"| {f} | {fmt(t['mrcs'], '.1f')} | {fmt(t['lightcuts'], '.1f')} |")
+        lines.append("")
+    lines += ["![time against error](mrcs_time_vs_error.png)", ""]
+    (docs / "mrcs.md").write_text("\n".join(lines))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="small resolution and counts: a smoke test")
+    ap.add_argument("--res", type=int, help="film resolution (default: the mode's)")
+    ap.add_argument("--vpls", type=int, help="VPL count (default: the mode's)")
+    ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated: " + ", ".join(SCENES))
+    ap.add_argument("--reuse", action="store_true", help="reuse renders whose command and binary are unchanged")
+    ap.add_argument("--lcrender", type=Path, default=lb.LCRENDER)
+    ap.add_argument("--nthreads", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--docs", type=Path, default=None)
+    ap.add_argument("--no-venv", action="store_true", help="use the current python as is")
+    args = ap.parse_args()
+    if not args.no_venv:
+        lb.ensure_venv_and_reexec(__file__)
+    import lightcuts_tools as tools
+
+    mode = "quick" if args.quick else "full"
+    cfg = dict(MODES[mode])
+    cfg["res"] = args.res or cfg["res"]
+    cfg["vpls"] = args.vpls or cfg["vpls"]
+    out_dir = BENCH_DIR / "out" / ("mrcs-quick" if args.quick else "mrcs")
+    docs = args.docs or (out_dir / "report" if args.quick else lb.DOCS_DIR)
+    docs.mkdir(parents=True, exist_ok=True)
+    lb.ensure_lcrender(args.lcrender)
+    runner = tools.Runner(args.lcrender, out_dir, args.nthreads, reuse=args.reuse)
+    started = time.time()
+    results = {"mode": mode, "config": cfg, "started": datetime.datetime.now().isoformat(timespec="seconds"),
+               "command": " ".join(["python3 bench/mrcs_bench.py"] + sys.argv[1:]), "git": lb.git_info(),
+               "machine": lb.machine_info(), "scenes": {}}
+    try:
+        for key in args.scenes.split(","):
+            results["scenes"][key] = run_scene(tools, runner, key, cfg)
+    except (tools.BenchError, KeyError) as e:
+        print(f"[mrcs_bench] {e}", file=sys.stderr)
+        return 2
+    results["bench_seconds"] = time.time() - started
+    (docs / "mrcs.json").write_text(json.dumps(results, indent=1))
+    plot(results, docs / "mrcs_time_vs_error.png")
+    report(results, docs)
+    print(f"[mrcs_bench] wrote {docs / 'mrcs.md'} in {results['bench_seconds']:.0f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
