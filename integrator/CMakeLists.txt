@@ -8,5 +8,3 @@ lc_layer_include(lc_integrator integrator)
 # The cut's inner loop (bounds/fast_bounds.h) takes square roots of values it knows are >= 0: without errno
 # handling the compiler can vectorize them.
 target_compile_options(lc_integrator PRIVATE -fno-math-errno)
-# `#pragma omp simd` reductions (column_clustering.cpp) without OpenMP itself.
-target_compile_options(lc_integrator PRIVATE -fopenmp-simd)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <queue>
 
@@ -30,21 +31,35 @@ double dot(const float* a, const float* b, size_t n) {
     return s;
 }
 
+// 8 floats as one vector (GCC and Clang vector extensions): AVX where the CPU has it (dots4's AVX2 clone), two
+// SSE registers otherwise.
+// (Loaded by memcpy in place: a function returning one would change the ABI without AVX.)
+typedef float Lanes __attribute__((vector_size(32)));
+
 // The dot products of up to 4 columns with x, in float: the sampling phase's inner loop (centres x columns x
-// 3 rows multiply-adds), vectorised, each pass over x serving 4 columns. Float is enough to pick the nearest
-// centre; the costs themselves are summed in double.
-void dots4(const ReducedMatrix& m, const uint32_t* lights, size_t n, const float* x, size_t n3, float out[4]) {
+// 3 rows multiply-adds), each pass over x serving 4 columns. Float is enough to pick the nearest centre; the
+// costs themselves are summed in double. Cloned for AVX2 (chosen at load time), which halves the clustering's
+// time on this machine.
+__attribute__((target_clones("avx2", "default"))) void dots4(const ReducedMatrix& m, const uint32_t* lights,
+                                                              size_t n, const float* x, size_t n3, float out[4]) {
     const float* c[4];
     for (size_t k = 0; k < 4; ++k) c[k] = flat(m, lights[std::min(k, n - 1)]);
-    float s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-#pragma omp simd reduction(+ : s0, s1, s2, s3)
-    for (size_t q = 0; q < n3; ++q) {
-        s0 += c[0][q] * x[q];
-        s1 += c[1][q] * x[q];
-        s2 += c[2][q] * x[q];
-        s3 += c[3][q] * x[q];
+    Lanes s[4] = {};
+    size_t q = 0;
+    for (; q + 8 <= n3; q += 8) {
+        Lanes xv, cv;
+        std::memcpy(&xv, x + q, sizeof(xv));
+        for (size_t k = 0; k < 4; ++k) {
+            std::memcpy(&cv, c[k] + q, sizeof(cv));
+            s[k] += cv * xv;
+        }
     }
-    out[0] = s0, out[1] = s1, out[2] = s2, out[3] = s3;
+    for (size_t k = 0; k < 4; ++k) {
+        float sum = 0;
+        for (int lane = 0; lane < 8; ++lane) sum += s[k][lane];
+        for (size_t r = q; r < n3; ++r) sum += c[k][r] * x[r];
+        out[k] = sum;
+    }
 }
 
 // What the splits and costs of a set of columns need: sum of w and the summed column.
