@@ -79,6 +79,41 @@ TEST(MrcsRender, RowsAreOnePixelInEachBlockOfTheImage) {
         for (int i = 0; i < 8; ++i) EXPECT_EQ(blocks[j][i], 1) << "block " << i << ", " << j;
 }
 
+// Only a directional light (the sun, no bounces): one VPL, without position, so no local lights; mrcs is then
+// the brute force, shadows included.
+TEST(MrcsRender, OnlyADirectionalLightIsExact) {
+    auto render = [](const std::string& integrator) {
+        SceneOverrides ov;
+        ov.integrator = parseIntegratorSpec(integrator);
+        RenderOptions opt;
+        opt.quiet = true;
+        opt.nThreads = 2;
+        const std::string scene = R"(
+Film "rgb" "integer xresolution" [24] "integer yresolution" [24]
+LookAt 0 4 3  0 0 0  0 0 1
+Camera "perspective" "float fov" [50]
+WorldBegin
+LightSource "distant" "point3 from" [1 -2 3] "point3 to" [0 0 0] "rgb L" [3 3 3]
+Material "diffuse" "rgb reflectance" [0.5 0.5 0.5]
+Shape "trianglemesh" "point3 P" [-30 -30 0  30 -30 0  30 30 0  -30 30 0] "integer indices" [0 1 2 0 2 3]
+Translate 0 0 1
+Shape "sphere" "float radius" [0.6]
+)";
+        return renderScene(*loadSceneFromString(scene, ov, "."), opt);
+    };
+    RenderResult vpl = render("vpl \"integer maxdepth\" [1] \"string gatherscope\" \"image\"");
+    RenderResult mrcs = render("mrcs \"integer maxdepth\" [1]");
+    EXPECT_EQ(mrcs.stats.number("vpl_count"), 1);
+    EXPECT_EQ(mrcs.stats.number("near_light_shadow_rays"), 0);
+    ASSERT_GT(test::meanRGB(vpl.image).luminance(), 0.01f);
+    EXPECT_LT(worstRelativeDifference(vpl.image, mrcs.image), 1e-4);
+    // The floor fills the view around the sphere: the dark pixels are its shadow.
+    int dark = 0;
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 24; ++x) dark += luminanceAt(mrcs.image, x, y) < 1e-4f;
+    EXPECT_GT(dark, 0);
+}
+
 TEST(MrcsRender, BadParametersAreErrorsAtTheirLine) {
     SceneError e = integratorError("Integrator \"mrcs\"\n  \"string gatherscope\" \"pixel\"\n");
     EXPECT_NE(e.message().find("gatherscope"), std::string::npos) << e.message();
