@@ -39,6 +39,7 @@ class Scene {
     Distribution1D lightDistribution;                // lights chosen in proportion to their power
     float rayOffsetFloor = 1;                        // min(1, largest geometry coordinate): interaction.h
     bool hasMedia = false;                           // any medium in the scene (camera or interface)
+    FileLoc mediaLoc;                                // where the first medium enters (a shape's or the camera's)
     std::string colorSpace = "srgb";                 // the film's RGB space (ColorSpace before WorldBegin)
 
     // Owned storage for what the pointers above refer to.

@@ -331,7 +331,7 @@ class SceneBuilder : public ParserTarget {
         const Medium* outside = findMedium(gs_.outsideMedium, loc);
         base.mediumInterface = {inside, outside};
         base.hasMediumInterface = inside != outside;
-        if (base.hasMediumInterface) scene_->hasMedia = true;
+        if (base.hasMediumInterface && !scene_->hasMedia) scene_->hasMedia = true, scene_->mediaLoc = loc;
         for (auto& shape : shapes) {
             PrimitiveAttributes attrs = base;
             if (gs_.areaLight) {
@@ -422,7 +422,7 @@ class SceneBuilder : public ParserTarget {
         AnimatedTransform renderFromCamera{renderFromWorld_ * inverse(cameraFromWorld_.first),
                                            renderFromWorld_ * inverse(cameraFromWorld_.second), time0_, time1_};
         const Medium* cameraMedium = findMedium(cameraMedium_, camera_.loc);
-        if (cameraMedium) scene_->hasMedia = true;
+        if (cameraMedium && !scene_->hasMedia) scene_->hasMedia = true, scene_->mediaLoc = camera_.loc;
         scene_->camera = createCamera(camera_.name, camera_.params, renderFromCamera, cs, cameraMedium, camera_.loc);
         camera_.params.checkUnused();
 

@@ -89,6 +89,24 @@ fi
 printf 'precious bytes' > out.png
 expect_error "VPL count beyond memory" "error:.*vpls.*MiB" --integrator 'lightcuts "integer vpls" [2000000000]' good.pbrt
 
+# Media: the many-light integrators do not simulate them yet, and say so at the line where the medium enters.
+printf 'MakeNamedMedium "fog" "string type" "homogeneous" "rgb sigma_a" [0.1 0.1 0.1] "rgb sigma_s" [0.5 0.5 0.5]\n%sAttributeBegin\nMediumInterface "fog" ""\nShape "sphere"\nAttributeEnd\n' "$header" > media.pbrt
+for integrator in vpl lightcuts mdlc mrcs; do
+  "$lcrender" --spp 1 --resolution 8x8 --outfile media.exr --integrator "$integrator \"integer vpls\" [50]" media.pbrt 2> media.txt
+  rc=$?
+  if [ $rc -eq 0 ] && grep -Eq "media\.pbrt:9:[0-9]+: warning:.*$integrator.*participating media.*volpath" media.txt; then
+    passed=$((passed + 1)); echo "ok   $integrator warns that it renders the medium as vacuum"
+  else
+    failures=$((failures + 1)); echo "FAIL $integrator on a medium (exit $rc):"; cat media.txt
+  fi
+done
+"$lcrender" --spp 1 --resolution 8x8 --outfile media.exr --integrator volpath media.pbrt 2> media.txt
+if grep -q "participating media" media.txt; then
+  failures=$((failures + 1)); echo "FAIL volpath warns about media:"; cat media.txt
+else
+  passed=$((passed + 1)); echo "ok   volpath renders the medium without that warning"
+fi
+
 # SIGINT: the render stops, writes out.partial.exr, leaves out.exr alone.
 printf 'precious exr' > out.exr
 printf 'Film "rgb" "integer xresolution" [256] "integer yresolution" [256]\nSampler "independent" "integer pixelsamples" [100000]\nCamera "perspective"\nWorldBegin\nLightSource "point" "rgb I" [1 1 1]\nShape "sphere"\n' > long.pbrt

@@ -353,7 +353,14 @@ class RunStats final : public StatsSink {
 class ManyLightPixelIntegrator final : public PixelIntegrator {
   public:
     ManyLightPixelIntegrator(const Scene& scene, std::unique_ptr<ManyLightIntegrator> method)
-        : host_(scene), method_(std::move(method)) {}
+        : host_(scene), method_(std::move(method)) {
+        // Until the media issue lands, say so rather than render a medium as vacuum without a word.
+        if (scene.hasMedia)
+            warn(scene.mediaLoc, "Integrator \"" + method_->name() +
+                                     "\" does not simulate participating media yet: every medium of the scene is "
+                                     "rendered as vacuum (interfaces pass light unchanged); use \"volpath\" for "
+                                     "media");
+    }
     std::string name() const override { return method_->name(); }
     std::string toString() const override { return method_->name() + " " + method_->settingsText(); }
 
