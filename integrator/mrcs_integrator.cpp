@@ -37,7 +37,7 @@ class MrcsIntegrator final : public ManyLightIntegrator {
         static const std::vector<AovDefinition> aovs = {
             {"mrcs.shadowrays", "shadow rays the column pass cast per camera sample of the pixel"},
             {"mrcs.row", "the pixel's gather points per camera sample where the pixel was a row, else 0"},
-            {"mrcs.nearlights", "VPLs within nearradius whose light was computed exactly, per camera sample"}};
+            {"mrcs.nearlights", "VPLs within the near radius whose light was computed exactly, per camera sample"}};
         return aovs;
     }
     enum Aov { kShadowRays, kRow, kNearLights };
