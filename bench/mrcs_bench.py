@@ -36,38 +36,42 @@ SCENES = {
     "killeroo": {"file": "scenes/killeroos/killeroo-simple.pbrt", "label": "killeroo-simple (glossy, shadows)"},
 }
 MODES = {
-    # (rows, columns) ladders: the columns at the default rows, then the rows at 1200 columns.
-    "full": {"res": 512, "vpls": 100000, "defaults": (300, 600),
-             "ladder": [(300, 300), (300, 1200), (300, 2400), (300, 4800), (100, 1200), (900, 1200),
-                        (900, 4800)],
+    # (rows, columns, nearlights) ladders around the defaults: the paper's method (no local lights) at 600 and
+    # 4,800 columns, then the columns, the rows and the local lights varied one at a time.
+    "full": {"res": 512, "vpls": 100000, "defaults": (300, 4800, 64),
+             "ladder": [(300, 600, 0), (300, 4800, 0), (300, 600, 64), (300, 1200, 64), (300, 2400, 64),
+                        (100, 2400, 64), (900, 2400, 64), (300, 2400, 128)],
              "maxerror": [0.05, 0.02, 0.01]},
-    "quick": {"res": 64, "vpls": 5000, "defaults": (300, 600), "ladder": [(300, 1200), (100, 600)],
+    "quick": {"res": 64, "vpls": 5000, "defaults": (300, 4800, 64), "ladder": [(300, 600, 0), (100, 600, 64)],
               "maxerror": [0.02]},
 }
 FLIP_TARGETS = [0.05, 0.03, 0.02, 0.01]
 
 
-def mrcs_spec(vpls, rows=None, columns=None):
+def mrcs_spec(vpls, rows=None, columns=None, nearlights=None):
     extra = (f' "integer rows" [{rows}]' if rows else "") + (f' "integer columns" [{columns}]' if columns else "")
+    extra += f' "integer nearlights" [{nearlights}]' if nearlights is not None else ""
     return f"mrcs {lb.vpl_params(vpls)}{extra}"
 
 
 def reference(tools, runner, key, scene, cfg):
-    """vpl over mrcs's gather points, rendered once and reused while its settings stay the same."""
+    """vpl over mrcs's gather points, rendered once and reused while the settings its stats JSON records (the
+    integrator's effective settings, resolution, spp, sampler and scene) are the ones asked for."""
     spec = f'vpl {lb.vpl_params(cfg["vpls"])} "string gatherscope" "image"'
+    want = {"integrator_settings": f"vpl vpls {cfg['vpls']} maxdepth 5 mindist 0.01 vplseed 0 timeinstants 0 "
+                                   "gatherscope image",
+            "resolution": f"{cfg['res']}x{cfg['res']}", "spp": 1, "sampler": "paddedsobol"}
     name = f"{key}_vpl_reference"
     exr, stats = runner.out_dir / f"{name}.exr", runner.out_dir / f"{name}.json"
-    meta_path = runner.out_dir / f"{name}.meta.json"
-    if exr.exists() and stats.exists() and meta_path.exists():
+    if exr.exists() and stats.exists():
         st = json.loads(stats.read_text())
-        want = json.loads(meta_path.read_text()).get("want")
-        if want == {"spec": spec, "res": cfg["res"], "scene": str(scene)} and st.get("spp") == 1:
+        same_scene = (REPO_ROOT / st.get("scene", "")).resolve() == Path(scene).resolve()
+        if same_scene and all(st.get(k) == v for k, v in want.items()):
             tools.log(f"reusing {name} ({st['integrator_settings']}, {st['render_seconds']:.0f} s)")
             return {"exr": str(exr), "stats": st, "reused": True}
     run = runner.render(name, scene, spec, cfg["res"], spp=1)
-    meta = json.loads(meta_path.read_text())
-    meta["want"] = {"spec": spec, "res": cfg["res"], "scene": str(scene)}
-    meta_path.write_text(json.dumps(meta, indent=1))
+    if any(run["stats"].get(k) != v for k, v in want.items()):
+        raise tools.BenchError(f"{name}: the reference's settings are not {want}")
     return run
 
 
@@ -101,12 +105,18 @@ def run_scene(tools, runner, key, cfg):
     ref_rgb = tools.read_rgb(ref["exr"])
     out = {"reference": {"seconds": ref["stats"]["render_seconds"], "shadow_rays": ref["stats"]["shadow_rays"],
                          "reused": bool(ref.get("reused"))}, "mrcs": [], "lightcuts": []}
-    for rows, columns in [cfg["defaults"]] + cfg["ladder"]:
-        default = (rows, columns) == cfg["defaults"]
-        r = runner.render(f"{key}_mrcs_r{rows}_c{columns}", scene,
-                          mrcs_spec(cfg["vpls"]) if default else mrcs_spec(cfg["vpls"], rows, columns), cfg["res"])
+    for rows, columns, near in [cfg["defaults"]] + cfg["ladder"]:
+        default = (rows, columns, near) == cfg["defaults"]
+        spec = mrcs_spec(cfg["vpls"]) if default else mrcs_spec(cfg["vpls"], rows, columns, near)
+        r = runner.render(f"{key}_mrcs_r{rows}_c{columns}_n{near}", scene, spec, cfg["res"])
         st = r["stats"]
-        out["mrcs"].append({"rows": rows, "columns": columns, "default": default, "seconds": st["render_seconds"],
+        if default and st["integrator_settings"].split()[-6:] != ["rows", str(rows), "columns", str(columns),
+                                                                   "nearlights", str(near)]:
+            raise tools.BenchError(f"mrcs's defaults are not {cfg['defaults']}: {st['integrator_settings']}")
+        out["mrcs"].append({"rows": rows, "columns": columns, "nearlights": near, "default": default,
+                            "seconds": st["render_seconds"], "near_radius": st["near_light_radius"],
+                            "near_rays_per_point": st["near_light_shadow_rays"] / max(1, st["shading_points"]),
+                            "near_seconds": st["near_light_seconds"],
                             "clusters": st["columns"], "zero_columns": st["zero_columns"],
                             "reduced_matrix_seconds": st["reduced_matrix_seconds"],
                             "clustering_seconds": st["clustering_seconds"], "columns_seconds": st["columns_seconds"],
@@ -131,12 +141,13 @@ def plot(results, path):
     fig, axes = plt.subplots(1, len(keys), figsize=(6 * len(keys), 4.2), squeeze=False)
     for ax, key in zip(axes[0], keys):
         s = results["scenes"][key]
-        cols = [r for r in s["mrcs"] if r["rows"] == results["config"]["defaults"][0]]
+        rows0, _, near0 = results["config"]["defaults"]
+        cols = [r for r in s["mrcs"] if r["rows"] == rows0 and r["nearlights"] == near0]
         cols.sort(key=lambda r: r["columns"])
         ax.plot([r["seconds"] for r in cols], [r["flip_hdr"] for r in cols], "o-",
-                label=f"mrcs, {results['config']['defaults'][0]} rows, columns vary")
+                label=f"mrcs, {rows0} rows, nearlights {near0}, columns vary")
         for r in s["mrcs"]:
-            ax.annotate(f"{r['rows']}x{r['columns']}", (r["seconds"], r["flip_hdr"]), fontsize=7)
+            ax.annotate(f"{r['rows']}x{r['columns']}/{r['nearlights']}", (r["seconds"], r["flip_hdr"]), fontsize=7)
         other = [r for r in s["mrcs"] if r not in cols]
         ax.plot([r["seconds"] for r in other], [r["flip_hdr"] for r in other], "s", label="mrcs, other rows")
         lc = sorted(s["lightcuts"], key=lambda r: r["seconds"])
@@ -170,17 +181,19 @@ def report(results, docs):
         ref = s["reference"]
         lines += [f"## {SCENES[key]['label']}", "",
                   f"Reference: vpl, {ref['shadow_rays']:.3g} shadow rays, {ref['seconds']:.0f} s.", "",
-                  "| method | rows | columns | seconds | rows s | clustering s | columns s | rel. RMSE | HDR-FLIP "
-                  "| within 2% | mean diff |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "| method | rows | columns | nearlights (rays/point) | seconds | rows s | clustering s | columns s "
+                  "| near s | rel. RMSE | HDR-FLIP | within 2% | mean diff |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in s["mrcs"]:
             lines.append(f"| mrcs{' (defaults)' if r['default'] else ''} | {r['rows']} | {r['columns']} | "
+                         f"{r['nearlights']} ({r['near_rays_per_point']:.0f}) | "
                          f"{r['seconds']:.1f} | {r['reduced_matrix_seconds']:.1f} | {r['clustering_seconds']:.1f} | "
-                         f"{r['columns_seconds']:.1f} | {r['rel_rmse']:.4f} | {r['flip_hdr']:.4f} | "
-                         f"{100 * r['within_2pct']:.1f}% | {100 * r['mean_rel_diff']:+.2f}% |")
+                         f"{r['columns_seconds']:.1f} | {r['near_seconds']:.1f} | {r['rel_rmse']:.4f} | "
+                         f"{r['flip_hdr']:.4f} | {100 * r['within_2pct']:.1f}% | {100 * r['mean_rel_diff']:+.2f}% |")
         for r in s["lightcuts"]:
-            lines.append(f"| lightcuts maxerror {r['maxerror']} | | | {r['seconds']:.1f} | | | | {r['rel_rmse']:.4f} "
-                         f"| {r['flip_hdr']:.4f} | {100 * r['within_2pct']:.1f}% | {100 * r['mean_rel_diff']:+.2f}% |")
+            lines.append(f"| lightcuts maxerror {r['maxerror']} (cut {r['mean_cut_size']:.0f}) | | | | "
+                         f"{r['seconds']:.1f} | | | | | {r['rel_rmse']:.4f} | {r['flip_hdr']:.4f} | "
+                         f"{100 * r['within_2pct']:.1f}% | {100 * r['mean_rel_diff']:+.2f}% |")
         lines += ["", "Seconds to reach an HDR-FLIP (log-log interpolation between runs):", "",
                   "| HDR-FLIP | mrcs | lightcuts |", "|---|---|---|"]
         for f, t in s["equal_flip"].items():

@@ -18,7 +18,7 @@ namespace lc {
 
 struct MrcsSettings {
     int rows = 300;
-    int columns = 600;
+    int columns = 4800;
     int nearLights = 64;
     template <class Self, class Visitor>
     static void describe(Self& s, Visitor& v) {

@@ -257,7 +257,12 @@ void MrcsIntegrator::addNearLights(const ManyLightHost& host, const std::vector<
             grid.near(sp.p, sp.instant, &near);
             for (uint32_t i : near) {
                 const VPL& v = vpls_.lights[i];
-                RGB u = vplUnshadowed(v, sp, vpls_.minDist2) - farUnshadowed(v, sp);
+                // The whole light less its far part: the same BSDF value times the difference of the two
+                // clamped 1/d^2, 1/max(d^2, minDist^2) - 1/max(d^2, R^2) (a point in the grid has no direction).
+                const float d2 = lengthSquared(v.p - sp.p);
+                const float share = 1 - std::max(d2, vpls_.minDist2) / std::max(d2, farMinDist2_);
+                if (!(share > 0)) continue;
+                RGB u = vplUnshadowed(v, sp, vpls_.minDist2) * share;
                 if (u.isBlack()) continue;
                 batch.add(vplShadowSegment(v, sp), u, uint32_t(j - r.begin()));
                 (*count)[j] += 1;

@@ -80,7 +80,7 @@ TEST(Settings, DefaultsAreTheStructsInitialValues) {
     EXPECT_EQ(settingsText(LightcutSettings{}),
               "maxerror 0.02 maxcutsize 1000 minerror 0.0001 treebuilder bottomup representative central treeseed "
               "vplseed adaptiveshadow 0 occlusionculling true penumbrascale 0.25 estimatelevels 1");
-    EXPECT_EQ(settingsText(MrcsSettings{}), "rows 300 columns 600 nearlights 64");
+    EXPECT_EQ(settingsText(MrcsSettings{}), "rows 300 columns 4800 nearlights 64");
     EXPECT_FALSE(MrcsSettings{}.validate());
     EXPECT_FALSE(VPLSettings{}.validate());
     EXPECT_FALSE(LightcutSettings{}.validate());

@@ -19,20 +19,21 @@ TEST(MrcsRender, EveryRowAndAColumnPerLightIsVplAtTheSameGatherPoints) {
     EXPECT_EQ(mrcs.stats.number("columns") + mrcs.stats.number("zero_columns"), mrcs.stats.number("vpl_count"));
 }
 
-// At the defaults (fewer VPLs), on the Cornell box at 4 samples per pixel: the mean is vpl's, the pixels near it
-// (measured: relative RMSE 0.019 here; the limit is twice that), and far fewer shadow rays than vpl casts.
-TEST(MrcsRender, DefaultsKeepTheMeanAndCastFarFewerRays) {
+// At the default rows and local lights but 600 columns (at the default 4,800 each of these 4,000 lights would be
+// its own cluster, exactly), on the Cornell box at 4 samples per pixel: the mean is vpl's, the pixels near it
+// (measured: relative RMSE 0.0021 here; the limit is 3x that), and far fewer shadow rays than vpl casts.
+TEST(MrcsRender, SixHundredColumnsKeepTheMeanAndCastFarFewerRays) {
     RenderResult vpl = renderCornell("vpl \"integer vpls\" [4000] \"string gatherscope\" \"image\"", 4, 32);
-    RenderResult mrcs = renderCornell("mrcs \"integer vpls\" [4000]", 4, 32);
+    RenderResult mrcs = renderCornell("mrcs \"integer vpls\" [4000] \"integer columns\" [600]", 4, 32);
     double mean = test::meanRGB(vpl.image).luminance(), se = 0;
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x)
             se += std::pow(luminanceAt(mrcs.image, x, y) - luminanceAt(vpl.image, x, y), 2);
     double relRmse = std::sqrt(se / (32 * 32)) / mean;
-    printf("mrcs defaults: mean %.5f vs vpl %.5f, relative RMSE %.4f\n", test::meanRGB(mrcs.image).luminance(),
+    printf("mrcs, 600 columns: mean %.5f vs vpl %.5f, relative RMSE %.4f\n", test::meanRGB(mrcs.image).luminance(),
            mean, relRmse);
     EXPECT_NEAR(test::meanRGB(mrcs.image).luminance(), mean, 0.01 * mean);
-    EXPECT_LT(relRmse, 0.04);
+    EXPECT_LT(relRmse, 0.0065);
     EXPECT_EQ(mrcs.stats.number("rows"), 300);
     EXPECT_LE(mrcs.stats.number("columns"), 600);
     EXPECT_LT(mrcs.stats.number("shadow_rays"), 0.5 * vpl.stats.number("shadow_rays"));
@@ -43,8 +44,9 @@ TEST(MrcsRender, DefaultsKeepTheMeanAndCastFarFewerRays) {
 // of that pass is counted.
 TEST(MrcsRender, NearLightsTakeOutTheRepresentativesSpikes) {
     RenderResult vpl = renderCornell("vpl \"integer vpls\" [4000] \"string gatherscope\" \"image\"", 1, 32);
-    RenderResult none = renderCornell("mrcs \"integer vpls\" [4000] \"integer nearlights\" [0]", 1, 32);
-    RenderResult near = renderCornell("mrcs \"integer vpls\" [4000] \"integer nearlights\" [32]", 1, 32);
+    const std::string mrcs = "mrcs \"integer vpls\" [4000] \"integer columns\" [600] ";
+    RenderResult none = renderCornell(mrcs + "\"integer nearlights\" [0]", 1, 32);
+    RenderResult near = renderCornell(mrcs + "\"integer nearlights\" [32]", 1, 32);
     auto relRmse = [&](const Image& img) {
         double se = 0;
         for (int y = 0; y < 32; ++y)
