@@ -113,6 +113,59 @@ def git_info():
     return {"commit": git("rev-parse", "HEAD"), "modified_tracked_files": len(dirty.splitlines()) if dirty else 0}
 
 
+def add_runner_args(ap, docs_default=None):
+    """The options every lcrender-driving bench shares: --reuse, --lcrender, --nthreads, --docs, --no-venv."""
+    ap.add_argument("--reuse", action="store_true", help="reuse renders whose command and binary are unchanged")
+    ap.add_argument("--lcrender", type=Path, default=LCRENDER)
+    ap.add_argument("--nthreads", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--docs", type=Path, default=docs_default)
+    ap.add_argument("--no-venv", action="store_true", help="use the current python as is")
+
+
+def open_mode_bench(args, script, modes, name):
+    """For a bench with --quick, --res and --vpls (and add_runner_args): re-executes `script` in bench/.venv, then
+    returns lightcuts_tools, the mode's config (res and vpls from the arguments when given), the report folder
+    (--docs, else docs/bench/, or bench/out/NAME-quick/report/ with --quick) and a Runner writing to
+    bench/out/NAME[-quick]/."""
+    if not args.no_venv:
+        ensure_venv_and_reexec(script)
+    import lightcuts_tools as tools
+
+    cfg = dict(modes["quick" if args.quick else "full"])
+    cfg["res"] = args.res or cfg["res"]
+    cfg["vpls"] = args.vpls or cfg["vpls"]
+    out_dir = BENCH_DIR / "out" / (f"{name}-quick" if args.quick else name)
+    docs = args.docs or (out_dir / "report" if args.quick else DOCS_DIR)
+    docs.mkdir(parents=True, exist_ok=True)
+    ensure_lcrender(args.lcrender)
+    return tools, cfg, docs, tools.Runner(args.lcrender, out_dir, args.nthreads, reuse=args.reuse)
+
+
+def merge_previous_scenes(results, path):
+    """--merge: the scenes of the report at `path` that this run did not measure join results, each scene keeping
+    the commit and command it was measured with. Returns an error message when that report has another
+    resolution or VPL count (nothing merged), else None."""
+    if not path.exists():
+        return None
+    old = json.loads(path.read_text())
+    if (old["config"]["res"], old["config"]["vpls"]) != (results["config"]["res"], results["config"]["vpls"]):
+        return f"--merge: {path} has another resolution or VPL count"
+    kept = {k: v for k, v in old["scenes"].items() if k not in results["scenes"]}
+    for key in results["scenes"]:
+        results["scenes"][key]["measured"] = {"commit": results["git"]["commit"], "command": results["command"]}
+    for v in kept.values():
+        v.setdefault("measured", {"commit": old["git"]["commit"], "command": old["command"]})
+    results["scenes"] = {**kept, **results["scenes"]}
+    return None
+
+
+def start_results(script, **fields):
+    """A results dict that records when, how, at which commit and on what machine the bench ran."""
+    return {**fields, "started": datetime.datetime.now().isoformat(timespec="seconds"),
+            "command": " ".join([f"python3 bench/{script}"] + sys.argv[1:]), "git": git_info(),
+            "machine": machine_info(), "scenes": {}}
+
+
 def machine_info():
     cpu = "?"
     try:

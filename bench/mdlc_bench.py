@@ -16,9 +16,7 @@ does (created on first use). Exit status 0 when everything ran, 2 when something
 """
 
 import argparse
-import datetime
 import json
-import os
 import sys
 import time
 from pathlib import Path
@@ -160,31 +158,14 @@ def main():
     ap.add_argument("--res", type=int, help="film resolution (default: the mode's)")
     ap.add_argument("--vpls", type=int, help="VPL count (default: the mode's)")
     ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated: " + ", ".join(SCENES))
-    ap.add_argument("--reuse", action="store_true", help="reuse renders whose command and binary are unchanged")
     ap.add_argument("--merge", action="store_true",
                     help="keep the other scenes of the existing mdlc.json (same resolution and VPLs) in the report")
-    ap.add_argument("--lcrender", type=Path, default=lb.LCRENDER)
-    ap.add_argument("--nthreads", type=int, default=os.cpu_count() or 2)
-    ap.add_argument("--docs", type=Path, default=None)
-    ap.add_argument("--no-venv", action="store_true", help="use the current python as is")
+    lb.add_runner_args(ap)
     args = ap.parse_args()
-    if not args.no_venv:
-        lb.ensure_venv_and_reexec(__file__)
-    import lightcuts_tools as tools
-
+    tools, cfg, docs, runner = lb.open_mode_bench(args, __file__, MODES, "mdlc")
     mode = "quick" if args.quick else "full"
-    cfg = dict(MODES[mode])
-    cfg["res"] = args.res or cfg["res"]
-    cfg["vpls"] = args.vpls or cfg["vpls"]
-    out_dir = BENCH_DIR / "out" / ("mdlc-quick" if args.quick else "mdlc")
-    docs = args.docs or (out_dir / "report" if args.quick else lb.DOCS_DIR)
-    docs.mkdir(parents=True, exist_ok=True)
-    lb.ensure_lcrender(args.lcrender)
-    runner = tools.Runner(args.lcrender, out_dir, args.nthreads, reuse=args.reuse)
     started = time.time()
-    results = {"mode": mode, "config": cfg, "started": datetime.datetime.now().isoformat(timespec="seconds"),
-               "command": " ".join(["python3 bench/mdlc_bench.py"] + sys.argv[1:]), "git": lb.git_info(),
-               "machine": lb.machine_info(), "scenes": {}}
+    results = lb.start_results("mdlc_bench.py", mode=mode, config=cfg)
     try:
         for key in args.scenes.split(","):
             scene = REPO_ROOT / SCENES[key]["file"]
@@ -194,18 +175,10 @@ def main():
         print(f"[mdlc_bench] {e}", file=sys.stderr)
         return 2
     results["bench_seconds"] = time.time() - started
-    if args.merge and (docs / "mdlc.json").exists():
-        old = json.loads((docs / "mdlc.json").read_text())
-        if (old["config"]["res"], old["config"]["vpls"]) != (cfg["res"], cfg["vpls"]):
-            print("[mdlc_bench] --merge: the existing report has another resolution or VPL count", file=sys.stderr)
-            return 2
-        kept = {k: v for k, v in old["scenes"].items() if k not in results["scenes"]}
-        # Each scene keeps the commit and command it was measured with.
-        for key in results["scenes"]:
-            results["scenes"][key]["measured"] = {"commit": results["git"]["commit"], "command": results["command"]}
-        for v in kept.values():
-            v.setdefault("measured", {"commit": old["git"]["commit"], "command": old["command"]})
-        results["scenes"] = {**kept, **results["scenes"]}
+    error = lb.merge_previous_scenes(results, docs / "mdlc.json") if args.merge else None
+    if error:
+        print(f"[mdlc_bench] {error}", file=sys.stderr)
+        return 2
     (docs / "mdlc.json").write_text(json.dumps(results, indent=1))
     plot(results, docs / "mdlc_scaling.png")
     report(results, docs)

@@ -16,9 +16,7 @@ when everything ran, 2 when something could not run.
 """
 
 import argparse
-import datetime
 import json
-import os
 import sys
 import time
 from pathlib import Path
@@ -101,11 +99,7 @@ def main():
     ap.add_argument("--mdlc-spp", type=int, default=16)
     ap.add_argument("--ref-spp", type=int, default=4096)
     ap.add_argument("--scenes", default="emitters,moving,cornell")
-    ap.add_argument("--reuse", action="store_true", help="reuse renders whose command and binary are unchanged")
-    ap.add_argument("--lcrender", type=Path, default=lb.LCRENDER)
-    ap.add_argument("--nthreads", type=int, default=os.cpu_count() or 2)
-    ap.add_argument("--docs", type=Path, default=lb.DOCS_DIR)
-    ap.add_argument("--no-venv", action="store_true", help="use the current python as is")
+    lb.add_runner_args(ap, docs_default=lb.DOCS_DIR)
     args = ap.parse_args()
     if not args.no_venv:
         lb.ensure_venv_and_reexec(__file__)
@@ -114,10 +108,8 @@ def main():
     lb.ensure_lcrender(args.lcrender)
     runner = tools.Runner(args.lcrender, BENCH_DIR / "out" / "mdlc-equal-time", args.nthreads, reuse=args.reuse)
     started = time.time()
-    results = {"config": {"res": args.res, "vpls": args.vpls, "mdlc_spp": args.mdlc_spp, "ref_spp": args.ref_spp},
-               "started": datetime.datetime.now().isoformat(timespec="seconds"),
-               "command": " ".join(["python3 bench/mdlc_equal_time.py"] + sys.argv[1:]), "git": lb.git_info(),
-               "machine": lb.machine_info(), "scenes": {}}
+    results = lb.start_results("mdlc_equal_time.py", config={"res": args.res, "vpls": args.vpls,
+                                                             "mdlc_spp": args.mdlc_spp, "ref_spp": args.ref_spp})
     try:
         for key in args.scenes.split(","):
             results["scenes"][key] = run_scene(tools, runner, key, args)

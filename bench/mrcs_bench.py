@@ -2,7 +2,7 @@
 """Matrix row-column sampling (mrcs) against the brute force over the same VPLs and gather points, and against
 lightcuts at equal error (issue 23's targets).
 
-    python3 bench/mrcs_bench.py [--res N] [--vpls N] [--scenes a,b] [--quick] [--reuse] [--no-venv]
+    python3 bench/mrcs_bench.py [--res N] [--vpls N] [--scenes a,b] [--merge] [--quick] [--reuse] [--no-venv]
 
 Per scene (the Cornell box, killeroo-simple):
   1. the reference: `vpl` with gatherscope image, which shades exactly mrcs's gather points (one camera sample per
@@ -18,10 +18,8 @@ one after the other in this script. Exit status 0 when everything ran, 2 when so
 """
 
 import argparse
-import datetime
 import json
 import math
-import os
 import sys
 import time
 from pathlib import Path
@@ -85,10 +83,10 @@ def scores(tools, exr, ref_rgb):
             "within_2pct": float(np.mean(np.abs(yt - yr) <= 0.02 * np.maximum(yr, 1e-3 * yr.mean())))}
 
 
-def time_to_reach(runs, target):
-    """Seconds a method needs for HDR-FLIP <= target: log-log interpolation between the runs around it (None when
-    none of its runs gets there; the fastest such run when the target is above all of them)."""
-    pts = sorted((r["seconds"], r["flip_hdr"]) for r in runs)
+def time_to_reach(runs, target, clock="seconds"):
+    """Seconds (render or CPU) a method needs for HDR-FLIP <= target: log-log interpolation between the runs
+    around it (None when none of its runs gets there; the fastest such run when the target is above all)."""
+    pts = sorted((r[clock], r["flip_hdr"]) for r in runs)
     if not any(f <= target for _, f in pts):
         return None
     best = min(t for t, f in pts if f <= target)
@@ -114,7 +112,8 @@ def run_scene(tools, runner, key, cfg):
                                                                    "nearlights", str(near)]:
             raise tools.BenchError(f"mrcs's defaults are not {cfg['defaults']}: {st['integrator_settings']}")
         out["mrcs"].append({"rows": rows, "columns": columns, "nearlights": near, "default": default,
-                            "seconds": st["render_seconds"], "near_radius": st["near_light_radius"],
+                            "seconds": st["render_seconds"], "cpu_seconds": r["cpu_seconds"],
+                            "near_radius": st["near_light_radius"],
                             "near_rays_per_point": st["near_light_shadow_rays"] / max(1, st["shading_points"]),
                             "near_seconds": st["near_light_seconds"],
                             "clusters": st["columns"], "zero_columns": st["zero_columns"],
@@ -125,11 +124,11 @@ def run_scene(tools, runner, key, cfg):
         spec = f'lightcuts {lb.vpl_params(cfg["vpls"])} "float maxerror" [{maxerror}]'
         r = runner.render(f"{key}_lightcuts_e{maxerror}", scene, spec, cfg["res"])
         st = r["stats"]
-        out["lightcuts"].append({"maxerror": maxerror, "seconds": st["render_seconds"],
+        out["lightcuts"].append({"maxerror": maxerror, "seconds": st["render_seconds"], "cpu_seconds": r["cpu_seconds"],
                                  "mean_cut_size": st.get("mean_cut_size"), "shadow_rays": st["shadow_rays"],
                                  **scores(tools, r["exr"], ref_rgb)})
-    out["equal_flip"] = {str(f): {"mrcs": time_to_reach(out["mrcs"], f),
-                                  "lightcuts": time_to_reach(out["lightcuts"], f)} for f in FLIP_TARGETS}
+    out["equal_flip"] = {str(f): {f"{m}_{clock}": time_to_reach(out[m], f, clock) for m in ("mrcs", "lightcuts")
+                                  for clock in ("seconds", "cpu_seconds")} for f in FLIP_TARGETS}
     return out
 
 
@@ -149,7 +148,7 @@ def plot(results, path):
         for r in s["mrcs"]:
             ax.annotate(f"{r['rows']}x{r['columns']}/{r['nearlights']}", (r["seconds"], r["flip_hdr"]), fontsize=7)
         other = [r for r in s["mrcs"] if r not in cols]
-        ax.plot([r["seconds"] for r in other], [r["flip_hdr"] for r in other], "s", label="mrcs, other rows")
+        ax.plot([r["seconds"] for r in other], [r["flip_hdr"] for r in other], "s", label="mrcs, other rows, columns or local lights")
         lc = sorted(s["lightcuts"], key=lambda r: r["seconds"])
         ax.plot([r["seconds"] for r in lc], [r["flip_hdr"] for r in lc], "^-", label="lightcuts, maxerror varies")
         for r in lc:
@@ -181,23 +180,27 @@ def report(results, docs):
         ref = s["reference"]
         lines += [f"## {SCENES[key]['label']}", "",
                   f"Reference: vpl, {ref['shadow_rays']:.3g} shadow rays, {ref['seconds']:.0f} s.", "",
-                  "| method | rows | columns | nearlights (rays/point) | seconds | rows s | clustering s | columns s "
-                  "| near s | rel. RMSE | HDR-FLIP | within 2% | mean diff |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "| method | rows | columns | nearlights (rays/point) | seconds | CPU s | rows s | clustering s "
+                  "| columns s | near s | rel. RMSE | HDR-FLIP | within 2% | mean diff |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in s["mrcs"]:
             lines.append(f"| mrcs{' (defaults)' if r['default'] else ''} | {r['rows']} | {r['columns']} | "
                          f"{r['nearlights']} ({r['near_rays_per_point']:.0f}) | "
-                         f"{r['seconds']:.1f} | {r['reduced_matrix_seconds']:.1f} | {r['clustering_seconds']:.1f} | "
+                         f"{r['seconds']:.1f} | {r['cpu_seconds']:.0f} | {r['reduced_matrix_seconds']:.1f} | "
+                         f"{r['clustering_seconds']:.1f} | "
                          f"{r['columns_seconds']:.1f} | {r['near_seconds']:.1f} | {r['rel_rmse']:.4f} | "
                          f"{r['flip_hdr']:.4f} | {100 * r['within_2pct']:.1f}% | {100 * r['mean_rel_diff']:+.2f}% |")
         for r in s["lightcuts"]:
             lines.append(f"| lightcuts maxerror {r['maxerror']} (cut {r['mean_cut_size']:.0f}) | | | | "
-                         f"{r['seconds']:.1f} | | | | | {r['rel_rmse']:.4f} | {r['flip_hdr']:.4f} | "
-                         f"{100 * r['within_2pct']:.1f}% | {100 * r['mean_rel_diff']:+.2f}% |")
-        lines += ["", "Seconds to reach an HDR-FLIP (log-log interpolation between runs):", "",
-                  "| HDR-FLIP | mrcs | lightcuts |", "|---|---|---|"]
+                         f"{r['seconds']:.1f} | {r['cpu_seconds']:.0f} | | | | | {r['rel_rmse']:.4f} | "
+                         f"{r['flip_hdr']:.4f} | {100 * r['within_2pct']:.1f}% | {100 * r['mean_rel_diff']:+.2f}% |")
+        lines += ["", "Seconds to reach an HDR-FLIP (log-log interpolation between runs), render time and CPU time "
+                  "(this machine is shared: CPU time is the steadier of the two):", "",
+                  "| HDR-FLIP | mrcs render s | lightcuts render s | mrcs CPU s | lightcuts CPU s |",
+                  "|---|---|---|---|---|"]
         for f, t in s["equal_flip"].items():
-            lines.append(f"| {f} | {fmt(t['mrcs'], '.1f')} | {fmt(t['lightcuts'], '.1f')} |")
+            lines.append(f"| {f} | {fmt(t['mrcs_seconds'], '.1f')} | {fmt(t['lightcuts_seconds'], '.1f')} | "
+                         f"{fmt(t['mrcs_cpu_seconds'], '.1f')} | {fmt(t['lightcuts_cpu_seconds'], '.1f')} |")
         lines.append("")
     lines += ["![time against error](mrcs_time_vs_error.png)", ""]
     (docs / "mrcs.md").write_text("\n".join(lines))
@@ -209,29 +212,14 @@ def main():
     ap.add_argument("--res", type=int, help="film resolution (default: the mode's)")
     ap.add_argument("--vpls", type=int, help="VPL count (default: the mode's)")
     ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated: " + ", ".join(SCENES))
-    ap.add_argument("--reuse", action="store_true", help="reuse renders whose command and binary are unchanged")
-    ap.add_argument("--lcrender", type=Path, default=lb.LCRENDER)
-    ap.add_argument("--nthreads", type=int, default=os.cpu_count() or 2)
-    ap.add_argument("--docs", type=Path, default=None)
-    ap.add_argument("--no-venv", action="store_true", help="use the current python as is")
+    ap.add_argument("--merge", action="store_true",
+                    help="keep the other scenes of the existing mrcs.json (same resolution and VPLs) in the report")
+    lb.add_runner_args(ap)
     args = ap.parse_args()
-    if not args.no_venv:
-        lb.ensure_venv_and_reexec(__file__)
-    import lightcuts_tools as tools
-
+    tools, cfg, docs, runner = lb.open_mode_bench(args, __file__, MODES, "mrcs")
     mode = "quick" if args.quick else "full"
-    cfg = dict(MODES[mode])
-    cfg["res"] = args.res or cfg["res"]
-    cfg["vpls"] = args.vpls or cfg["vpls"]
-    out_dir = BENCH_DIR / "out" / ("mrcs-quick" if args.quick else "mrcs")
-    docs = args.docs or (out_dir / "report" if args.quick else lb.DOCS_DIR)
-    docs.mkdir(parents=True, exist_ok=True)
-    lb.ensure_lcrender(args.lcrender)
-    runner = tools.Runner(args.lcrender, out_dir, args.nthreads, reuse=args.reuse)
     started = time.time()
-    results = {"mode": mode, "config": cfg, "started": datetime.datetime.now().isoformat(timespec="seconds"),
-               "command": " ".join(["python3 bench/mrcs_bench.py"] + sys.argv[1:]), "git": lb.git_info(),
-               "machine": lb.machine_info(), "scenes": {}}
+    results = lb.start_results("mrcs_bench.py", mode=mode, config=cfg)
     try:
         for key in args.scenes.split(","):
             results["scenes"][key] = run_scene(tools, runner, key, cfg)
@@ -239,6 +227,10 @@ def main():
         print(f"[mrcs_bench] {e}", file=sys.stderr)
         return 2
     results["bench_seconds"] = time.time() - started
+    error = lb.merge_previous_scenes(results, docs / "mrcs.json") if args.merge else None
+    if error:
+        print(f"[mrcs_bench] {error}", file=sys.stderr)
+        return 2
     (docs / "mrcs.json").write_text(json.dumps(results, indent=1))
     plot(results, docs / "mrcs_time_vs_error.png")
     report(results, docs)

@@ -31,35 +31,39 @@ double dot(const float* a, const float* b, size_t n) {
     return s;
 }
 
-// 8 floats as one vector (GCC and Clang vector extensions): AVX where the CPU has it (dots4's AVX2 clone), two
+// 8 floats as one vector (GCC and Clang vector extensions): AVX where the CPU has it (dots4x2's AVX2 clone), two
 // SSE registers otherwise.
 // (Loaded by memcpy in place: a function returning one would change the ABI without AVX.)
 typedef float Lanes __attribute__((vector_size(32)));
 
-// The dot products of up to 4 columns with x, in float: the sampling phase's inner loop (centres x columns x
-// 3 rows multiply-adds), each pass over x serving 4 columns. Float is enough to pick the nearest centre; the
-// costs themselves are summed in double. Cloned for AVX2 (chosen at load time), which halves the clustering's
-// time on this machine.
-__attribute__((target_clones("avx2", "default"))) void dots4(const ReducedMatrix& m, const uint32_t* lights,
-                                                              size_t n, const float* x, size_t n3, float out[4]) {
+// The dot products of up to 4 columns with two centres x[0], x[1], in float: the sampling phase's inner loop
+// (centres x columns x 3 rows multiply-adds), each load of a column serving two centres and each load of a
+// centre four columns. Float is enough to pick the nearest centre; the costs themselves are summed in double.
+// Cloned for AVX2 (chosen at load time), which halves the clustering's time on this machine.
+__attribute__((target_clones("avx2", "default"))) void dots4x2(const ReducedMatrix& m, const uint32_t* lights,
+                                                               size_t n, const float* const x[2], size_t n3,
+                                                               float out[2][4]) {
     const float* c[4];
     for (size_t k = 0; k < 4; ++k) c[k] = flat(m, lights[std::min(k, n - 1)]);
-    Lanes s[4] = {};
+    Lanes s[2][4] = {};
     size_t q = 0;
     for (; q + 8 <= n3; q += 8) {
-        Lanes xv, cv;
-        std::memcpy(&xv, x + q, sizeof(xv));
+        Lanes x0, x1, cv;
+        std::memcpy(&x0, x[0] + q, sizeof(x0));
+        std::memcpy(&x1, x[1] + q, sizeof(x1));
         for (size_t k = 0; k < 4; ++k) {
             std::memcpy(&cv, c[k] + q, sizeof(cv));
-            s[k] += cv * xv;
+            s[0][k] += cv * x0;
+            s[1][k] += cv * x1;
         }
     }
-    for (size_t k = 0; k < 4; ++k) {
-        float sum = 0;
-        for (int lane = 0; lane < 8; ++lane) sum += s[k][lane];
-        for (size_t r = q; r < n3; ++r) sum += c[k][r] * x[r];
-        out[k] = sum;
-    }
+    for (size_t e = 0; e < 2; ++e)
+        for (size_t k = 0; k < 4; ++k) {
+            float sum = 0;
+            for (int lane = 0; lane < 8; ++lane) sum += s[e][k][lane];
+            for (size_t r = q; r < n3; ++r) sum += c[k][r] * x[e][r];
+            out[e][k] = sum;
+        }
 }
 
 // What the splits and costs of a set of columns need: sum of w and the summed column.
@@ -119,16 +123,21 @@ std::vector<std::vector<uint32_t>> sampleClusters(const ReducedMatrix& m, const 
     std::vector<uint32_t> nearest(live.size());
     tbb::parallel_for(tbb::blocked_range<size_t>(0, live.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
         std::vector<double> best(r.size(), INFINITY);
-        for (size_t c = 0; c < centres.size(); ++c) {
-            const float* x = flat(m, centres[c]);
-            const double wc = norms[centres[c]], pc = centreProbability[c];
+        for (size_t c = 0; c < centres.size(); c += 2) {
+            const size_t c1 = std::min(c + 1, centres.size() - 1);  // an odd last centre goes twice
+            const float* x[2] = {flat(m, centres[c]), flat(m, centres[c1])};
             for (size_t j = r.begin(); j < r.end(); j += 4) {
                 const size_t n = std::min<size_t>(4, r.end() - j);
-                float d4[4];
-                dots4(m, &live[j], n, x, n3, d4);
-                for (size_t k = 0; k < n; ++k) {
-                    double d = (norms[live[j + k]] * wc - double(d4[k])) / pc;
-                    if (d < best[j + k - r.begin()]) best[j + k - r.begin()] = d, nearest[j + k] = uint32_t(c);
+                float d[2][4];
+                dots4x2(m, &live[j], n, x, n3, d);
+                for (size_t e = 0; e < 2; ++e) {
+                    const size_t centre = e == 0 ? c : c1;
+                    const double wc = norms[centres[centre]], pc = centreProbability[centre];
+                    for (size_t k = 0; k < n; ++k) {
+                        double dist = (norms[live[j + k]] * wc - double(d[e][k])) / pc;
+                        if (dist < best[j + k - r.begin()])
+                            best[j + k - r.begin()] = dist, nearest[j + k] = uint32_t(centre);
+                    }
                 }
             }
         }
