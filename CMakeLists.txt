@@ -19,7 +19,6 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
-find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(ZLIB REQUIRED)
 # OpenImageIO's CMake config names a missing /usr/include/opencv4 on Debian 12: use pkg-config.

@@ -6,7 +6,7 @@ add_subdirectory(core)         # lc_core: errors, transforms, interactions, run 
 add_subdirectory(parser)       # lc_parser: tokenizer, parser, tracked parameters, spectra
 add_subdirectory(image)        # lc_image: OpenImageIO files, OpenColorIO display transforms
 add_subdirectory(textures)     # lc_textures: float and spectrum textures, image textures
-add_subdirectory(shapes)       # lc_shapes: shapes and their factory (Assimp for PLY, CGAL for subdivision)
+add_subdirectory(shapes)       # lc_shapes: shapes and their factory (our own PLY reader, CGAL for subdivision)
 add_subdirectory(accel)        # lc_accel: the Embree scene of the shapes
 add_subdirectory(materials)    # lc_materials: BSDFs, materials, their lobe descriptions for bounds/
 add_subdirectory(lights)       # lc_lights: point, spot, distant, infinite, diffuse area

@@ -2,7 +2,7 @@
 # steps both scripts take before configuring.
 
 project_packages=(g++ cmake ninja-build pkg-config zlib1g-dev libembree-dev libtbb-dev libopenimageio-dev
-                  libopencolorio-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libassimp-dev libgtest-dev
+                  libopencolorio-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libgtest-dev
                   libopenvdb-dev libnanovdb-dev libboost-iostreams-dev)
 # The sanitizer and fuzz build (preset asan) uses clang; libclang-rt-14-dev holds libFuzzer and the sanitizer
 # runtimes (libfuzzer-14-dev is not needed).

@@ -1,5 +1,5 @@
-# lc_shapes: shapes. CGAL is confined to loop_subdivision.cpp and Assimp to ply_mesh.cpp; the parameter-reading
-# factory is shape_factory.cpp.
+# lc_shapes: shapes. CGAL is confined to loop_subdivision.cpp; PLY files are read by the project's own reader
+# (ply_reader.cpp); the parameter-reading factory is shape_factory.cpp.
 add_library(lc_shapes STATIC
   shape.cpp
   shape_factory.cpp
@@ -9,5 +9,6 @@ add_library(lc_shapes STATIC
   disk.cpp
   bilinear_patch.cpp
   loop_subdivision.cpp
+  ply_reader.cpp
   ply_mesh.cpp)
-target_link_libraries(lc_shapes PUBLIC lc_parser PRIVATE assimp::assimp CGAL::CGAL)
+target_link_libraries(lc_shapes PUBLIC lc_parser PRIVATE CGAL::CGAL)

@@ -52,7 +52,23 @@ expect_error "NaN in P" "nan\.pbrt:6:[0-9]+: error:" nan.pbrt
   printf '\x00\x00\x00\x00\x00\x00\x00\x00'
 } > truncated.ply
 printf '%sShape "plymesh" "string filename" "truncated.ply"\n' "$header" > ply.pbrt
-expect_error "truncated PLY" "ply\.pbrt:6:[0-9]+: error:.*truncated\.ply" ply.pbrt
+expect_error "truncated PLY" "ply\.pbrt:6:[0-9]+: error:.*truncated\.ply.*truncated" ply.pbrt
+
+# More malformed PLY files (host/shapes/ply_reader.h): each an error at the Shape line naming the file.
+ply_case() {  # ply_case NAME EXPECTED_REGEX PRINTF_FORMAT_OF_THE_PLY_BYTES
+  printf "$3" > "$1.ply"
+  printf '%sAttributeBegin\nShape "plymesh" "string filename" "%s.ply"\nAttributeEnd\n' "$header" "$1" > "$1.pbrt"
+  expect_error "PLY: $1" "$1\.pbrt:7:[0-9]+: error: plymesh \"[^\"]*$1\.ply\": .*$2" "$1.pbrt"
+}
+ascii_head='ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n'
+ascii_face="${ascii_head}element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+ply_case pentagon "face 0 has 5 vertices" "${ascii_face}0 0 0\n1 0 0\n0 1 0\n5 0 1 2 0 1\n"
+ply_case badindex "vertex index 3 of face 0 out of range" "${ascii_face}0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"
+ply_case nanply '"z" is nan' "${ascii_face}0 0 nan\n1 0 0\n0 1 0\n3 0 1 2\n"
+ply_case floatcount "integer type" "${ascii_head}element face 1\nproperty list float int vertex_indices\nend_header\n"
+binary_head='ply\nformat binary_little_endian 1.0\nelement vertex 2147483647\nproperty float x\nproperty float y\n'
+ply_case absurd "counts are wrong" "${binary_head}property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\003"
+ply_case offfile "not a PLY file" 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n'
 
 printf 'Integrator "bdpt"\n%s' "$header" > bdpt.pbrt
 expect_error "unknown integrator" "bdpt\.pbrt:1:[0-9]+: error:.*bdpt.*path.*volpath.*--integrator" bdpt.pbrt
