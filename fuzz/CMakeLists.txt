@@ -21,3 +21,4 @@ endfunction()
 
 lc_add_fuzzer(fuzz_scene_parser lc_parser fuzz_scene_parser.cpp parse_harness.cpp)
 lc_add_fuzzer(fuzz_scene_loader lc_render fuzz_scene_loader.cpp scene_harness.cpp parse_harness.cpp)
+lc_add_fuzzer(fuzz_ply_reader lc_accel fuzz_ply_reader.cpp ply_harness.cpp)

@@ -14,6 +14,7 @@ struct HarnessResult {
     bool sceneError = false;  // ended in a SceneError
     std::string message;      // the SceneError's text
     int directives = 0;       // directives the parser delivered before the end or the error
+    int triangles = 0;        // exercisePlyReader: triangles of the mesh it read
 };
 
 // Thrown when the harness sees the parser or the dictionary break one of its documented promises (a value

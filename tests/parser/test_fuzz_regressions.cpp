@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fuzz/parse_harness.h"
+#include "fuzz/ply_harness.h"
 #include "fuzz/scene_harness.h"
 #include "host/parser/params.h"
 
@@ -68,10 +69,49 @@ TEST_P(ParserCorpus, SeedsParseThroughBothHarnesses) {
     EXPECT_NO_THROW(exerciseSceneLoader(text));
 }
 
+// The PLY reader's seeds and regression inputs (fuzz/corpus/ply/, fuzz/regressions/ply/): each ends in a
+// SceneError naming the file or in a mesh TriangleMesh::create accepts (the harness checks both).
+class PlyInput : public testing::TestWithParam<std::string> {};
+
+TEST_P(PlyInput, EndsInSceneErrorOrAValidMesh) {
+    HarnessResult r;
+    EXPECT_NO_THROW(r = exercisePlyReader(readFile(GetParam())));
+    EXPECT_TRUE(r.sceneError || r.triangles > 0) << r.message;
+}
+
+std::vector<std::string> plyInputs() {
+    std::vector<std::string> files;
+    for (const char* folder : {"corpus/ply", "regressions/ply"})
+        for (const std::string& f : filesIn(folder))
+            if (std::filesystem::path(f).extension() == ".ply") files.push_back(f);
+    return files;
+}
+
 INSTANTIATE_TEST_SUITE_P(Fuzz, ParserRegression, testing::ValuesIn(filesIn("regressions/parser")), testName);
 INSTANTIATE_TEST_SUITE_P(Fuzz, SceneRegression, testing::ValuesIn(filesIn("regressions/scene")), testName);
 INSTANTIATE_TEST_SUITE_P(Fuzz, ParserCorpus, testing::ValuesIn(filesIn("corpus")), testName);
+INSTANTIATE_TEST_SUITE_P(Fuzz, PlyInput, testing::ValuesIn(plyInputs()), testName);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SceneRegression);
+
+// The seeds are what their names say: the well-formed ones load, the malformed one fails with its reason.
+TEST(PlyHarness, SeedsLoadOrFailAsIntended) {
+    for (const std::string& f : plyInputs()) {
+        if (f.find("regressions") != std::string::npos) continue;
+        HarnessResult r = exercisePlyReader(readFile(f));
+        if (f.find("bad-faces") != std::string::npos) {
+            EXPECT_TRUE(r.sceneError) << f;
+            EXPECT_NE(r.message.find("face 1 has 5 vertices"), std::string::npos) << r.message;
+        } else {
+            EXPECT_FALSE(r.sceneError) << f << ": " << r.message;
+            EXPECT_GT(r.triangles, 0) << f;
+        }
+    }
+    EXPECT_GE(plyInputs().size(), 7u);
+    HarnessResult r = exercisePlyReader("ply\nformat ascii 1.0\nend_header\n");
+    EXPECT_TRUE(r.sceneError);
+    EXPECT_NE(r.message.find("fuzz.pbrt:1:1: plymesh \"fuzz.ply\": no \"vertex\" element"), std::string::npos)
+        << r.message;
+}
 
 // What each fixed finding must now do, beyond "no crash".
 TEST(FuzzFindings, ToStringQuotesParameterNames) {
