@@ -1,10 +1,15 @@
 // The pixel loop of the image integrators and the camera-sample loop of every PixelIntegrator. Each pixel's
 // samples depend only on (pixel, sample index, seed), so the image is the same for any thread count.
 #include <algorithm>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 #include <thread>
 
-#include "host/integrators/integrator.h"
 #include "host/core/progress.h"
+#include "host/integrators/integrator.h"
 
 namespace lc {
 
@@ -29,12 +34,20 @@ void forEachPixel(RenderContext& ctx, const std::function<void(int x, int y, Sam
     const int tilesX = (b.width() + tileSize - 1) / tileSize, tilesY = (b.height() + tileSize - 1) / tileSize;
     const int nTiles = tilesX * tilesY;
     std::atomic<int> nextTile{0};
+    // An exception in a worker (a std::thread) would call std::terminate: the first one is kept, the other
+    // workers stop at their next pixel, and it is rethrown here once all have been joined.
+    std::exception_ptr failure;
+    std::mutex failureMutex;
+    std::atomic<bool> failed{false};
 
-    auto worker = [&](int threadIndex) {
+    auto work = [&](int threadIndex) {
         std::unique_ptr<Sampler> sampler = ctx.sampler.clone();
         ThreadState ts;
         ts.threadIndex = threadIndex;
-        auto cancelled = [&] { return ctx.cancel && ctx.cancel->load(std::memory_order_relaxed); };
+        auto cancelled = [&] {
+            return failed.load(std::memory_order_relaxed) ||
+                   (ctx.cancel && ctx.cancel->load(std::memory_order_relaxed));
+        };
         for (int tile = nextTile++; tile < nTiles; tile = nextTile++) {
             int x0 = b.x0 + (tile % tilesX) * tileSize, y0 = b.y0 + (tile / tilesX) * tileSize;
             int x1 = std::min(x0 + tileSize, b.x1), y1 = std::min(y0 + tileSize, b.y1);
@@ -46,10 +59,26 @@ void forEachPixel(RenderContext& ctx, const std::function<void(int x, int y, Sam
             if (ctx.progress) ctx.progress->update((long long)(x1 - x0) * (y1 - y0));
         }
     };
+    auto worker = [&](int threadIndex) {
+        try {
+            work(threadIndex);
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(failureMutex);
+            if (!failure) failure = std::current_exception();
+            failed = true;
+        }
+    };
     std::vector<std::thread> threads;
-    for (int i = 1; i < ctx.nThreads; ++i) threads.emplace_back(worker, i);
+    try {
+        for (int i = 1; i < ctx.nThreads; ++i) threads.emplace_back(worker, i);
+    } catch (const std::system_error& e) {  // the system refused a thread: stop and join those that started
+        failed = true;
+        for (auto& t : threads) t.join();
+        throw std::runtime_error("cannot start " + std::to_string(ctx.nThreads) + " render threads: " + e.what());
+    }
     worker(0);
     for (auto& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
 }
 
 void PixelIntegrator::render(RenderContext& ctx) {

@@ -1,6 +1,10 @@
-#include "render_test_util.h"
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 #include "host/integrators/many_lights/host_adapter.h"
 #include "integrator/vpl_generator.h"
+#include "render_test_util.h"
 
 using namespace lc;
 
@@ -67,4 +71,41 @@ TEST(Determinism, VPLsDoNotDependOnTheCompilersArgumentOrder) {
     EXPECT_NEAR(first->intensity.r, 0.0449233f, 1e-4f * 0.045f);
     EXPECT_NEAR(first->intensity.g, 0.0310545f, 1e-4f * 0.031f);
     EXPECT_NEAR(first->intensity.b, 0.00991411f, 1e-4f * 0.0099f);
+}
+
+// An exception thrown in a pixel function on a worker thread (a std::thread) reaches forEachPixel's caller
+// once every worker has stopped, instead of std::terminate; so does one thrown on the calling thread while
+// another worker runs.
+TEST(PixelLoop, AnExceptionInAnyWorkerReachesTheCaller) {
+    std::unique_ptr<Scene> scene = loadSceneFromString(kScene, SceneOverrides{});
+    for (int thrower : {0, 1}) {
+        SCOPED_TRACE("throwing thread " + std::to_string(thrower));
+        RenderContext ctx{*scene, *scene->film, *scene->sampler, 2};
+        std::atomic<bool> thrown{false}, waited{false};
+        std::atomic<long> pixelsAfter{0};
+        auto fn = [&](int x, int y, Sampler&, ThreadState& ts) {
+            if (ts.threadIndex == thrower) {
+                thrown = true;
+                throw SceneError(FileLoc{"pixel.pbrt", 1, 1},
+                                 "pixel " + std::to_string(x) + " " + std::to_string(y));
+            }
+            // The other thread's first pixel waits (up to 10 s) for the throw and 0.2 s more for the loop to
+            // take note of it; it must then stop without another pixel.
+            if (waited.exchange(true)) {
+                ++pixelsAfter;
+                return;
+            }
+            for (int i = 0; i < 10000 && !thrown; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        };
+        try {
+            forEachPixel(ctx, fn);
+            ADD_FAILURE() << "no exception";
+        } catch (const SceneError& e) {
+            EXPECT_EQ(e.location().file, "pixel.pbrt");
+            EXPECT_EQ(e.message().rfind("pixel ", 0), 0u) << e.message();
+        }
+        EXPECT_TRUE(thrown);
+        EXPECT_EQ(pixelsAfter.load(), 0);
+    }
 }
