@@ -196,6 +196,15 @@ RawImage readRaw(const std::string& path) {
     const OIIO::ImageSpec& spec = raw.spec;
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         throw std::runtime_error("cannot read image " + inQuotes(path) + ": empty image");
+    // A corrupt or hostile header can claim any size: refuse, before allocating, what cannot fit (a float per
+    // channel, and the callers' copies) rather than let the allocation fail or the kernel kill the process.
+    double mib = double(spec.width) * double(spec.height) * double(spec.nchannels) * sizeof(float) / 1048576.0;
+    double physicalMib = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)) / 1048576.0;
+    if (physicalMib > 0 && mib > physicalMib / 4)
+        throw std::runtime_error("cannot read image " + inQuotes(path) + ": " + std::to_string(spec.width) + "x" +
+                                 std::to_string(spec.height) + " pixels of " + std::to_string(spec.nchannels) +
+                                 " channels would take " + std::to_string((long long)mib) +
+                                 " MiB as floats, more than a quarter of the physical memory");
     raw.data.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, raw.data.data())) {
         std::string err = in->geterror();

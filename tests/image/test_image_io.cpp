@@ -308,6 +308,21 @@ TEST_F(ImageIoTest, ReadErrorsNameTheFile) {
     EXPECT_NE(err.find(junk), std::string::npos) << err;
 }
 
+// Headers that claim more pixels than memory holds are refused before the allocation (an 8-byte PPM body
+// would otherwise make readRaw allocate 120 GB of floats), and still name the file.
+TEST_F(ImageIoTest, HugeClaimedSizesAreRefusedBeforeAllocating) {
+    for (const char* dims : {"100000 100000", "2000000000 2000000000"}) {
+        std::string path = file("huge.ppm");
+        writeBytes(path, std::string("P6\n") + dims + "\n255\n12345678");
+        std::string err = errorOf([&] { readImageRGB(path, true); });
+        EXPECT_NE(err.find(path), std::string::npos) << err;
+        if (std::string(dims) == "100000 100000") {
+            EXPECT_NE(err.find("100000x100000 pixels of 3 channels would take 114440 MiB"), std::string::npos)
+                << err;
+        }
+    }
+}
+
 TEST_F(ImageIoTest, FailedWritesLeaveTargetUntouched) {
     std::string target = file("keep.png");
     const std::string original = "previous render bytes";
