@@ -1,13 +1,17 @@
 #include "host/grids/density_grid.h"
 
+// OpenVDB first: NanoVDB's GridValidator.h uses std::cerr without including <iostream>.
 #include <openvdb/openvdb.h>
-
+// NanoVDB is header-only.
+#include <nanovdb/util/GridValidator.h>
 #include <nanovdb/util/IO.h>
 #include <nanovdb/util/OpenToNanoVDB.h>
 #include <nanovdb/util/SampleFromVoxels.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <vector>
@@ -69,6 +73,78 @@ nanovdb::GridHandle<nanovdb::HostBuffer> readOpenVDB(const std::string& filename
     return nanovdb::openToNanoVDB(*grid);
 }
 
+// Whether every node a float grid reaches lies inside its buffer of `size` bytes: NanoVDB follows the stored
+// offsets (tree to its first nodes and root, root tiles and internal nodes to their children, the grid to its
+// blind metadata) without a check, and so does its own validator. Addresses are compared as integers.
+bool nodesInside(const nanovdb::FloatGrid& grid, uint64_t size) {
+    using Root = nanovdb::FloatTree::RootType;
+    using Upper = Root::ChildNodeType;
+    using Lower = Upper::ChildNodeType;
+    using Leaf = Lower::ChildNodeType;
+    const uintptr_t begin = reinterpret_cast<uintptr_t>(&grid), end = begin + size;
+    auto inside = [&](uintptr_t at, uint64_t bytes) { return at >= begin && at <= end && end - at >= bytes; };
+    auto offset = [](const void* from, int64_t by) { return reinterpret_cast<uintptr_t>(from) + uint64_t(by); };
+    const auto* g = grid.data();
+    if (!inside(begin, sizeof(*g) + sizeof(nanovdb::FloatTree)) || g->mGridSize > size) return false;
+    if (g->mBlindMetadataCount > 0 &&
+        !inside(offset(g, g->mBlindMetadataOffset),
+                uint64_t(g->mBlindMetadataCount) * sizeof(nanovdb::GridBlindMetaData)))
+        return false;
+    const auto* t = grid.tree().data();
+    const uint64_t nodeSize[3] = {sizeof(Leaf), sizeof(Lower), sizeof(Upper)};
+    for (int level = 0; level < 3; ++level)
+        if (t->mNodeCount[level] > 0 &&
+            !inside(offset(t, int64_t(t->mNodeOffset[level])), uint64_t(t->mNodeCount[level]) * nodeSize[level]))
+            return false;
+    const uintptr_t rootAt = offset(t, int64_t(t->mNodeOffset[3]));
+    if (!inside(rootAt, sizeof(Root))) return false;
+    const auto* root = reinterpret_cast<const Root*>(rootAt)->data();
+    if (!inside(rootAt, Root::memUsage(root->mTableSize))) return false;
+    for (uint32_t i = 0; i < root->mTableSize; ++i) {
+        if (!root->tile(i)->isChild()) continue;
+        const uintptr_t upperAt = offset(root, root->tile(i)->child);
+        if (!inside(upperAt, sizeof(Upper))) return false;
+        const auto* upper = reinterpret_cast<const Upper*>(upperAt)->data();
+        for (uint32_t n = 0; n < Upper::SIZE; ++n) {
+            if (!upper->mChildMask.isOn(n)) continue;
+            const uintptr_t lowerAt = offset(upper, upper->mTable[n].child);
+            if (!inside(lowerAt, sizeof(Lower))) return false;
+            const auto* lower = reinterpret_cast<const Lower*>(lowerAt)->data();
+            for (uint32_t m = 0; m < Lower::SIZE; ++m)
+                if (lower->mChildMask.isOn(m) && !inside(offset(lower, lower->mTable[m].child), sizeof(Leaf)))
+                    return false;
+        }
+    }
+    return true;
+}
+
+// NanoVDB file: the chosen grid. The file's own sizes are checked before its buffer is allocated (an uncompressed
+// grid cannot be larger than the file, a compressed one than a quarter of the memory), and a float grid's node
+// offsets (nodesInside), then its checksum and structure (NanoVDB's validator) before anything walks it.
+nanovdb::GridHandle<nanovdb::HostBuffer> readNanoVDB(const std::string& filename, const std::string& gridName,
+                                                     const FileLoc& loc) {
+    std::vector<std::string> names;
+    const double fileBytes = double(std::filesystem::file_size(filename));
+    const double memoryBytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    for (const auto& m : nanovdb::io::readGridMetaData(filename)) {
+        names.push_back(m.gridName);
+        const double limit = m.codec == nanovdb::io::Codec::NONE ? fileBytes : memoryBytes / 4;
+        if (double(m.gridSize) > limit || double(m.fileSize) > fileBytes)
+            errorAt(loc, describe(filename, m.gridName) + " claims a grid of " + std::to_string(m.gridSize) +
+                             " bytes in a file of " + std::to_string((long long)fileBytes) + " (a corrupt file)");
+    }
+    nanovdb::GridHandle<nanovdb::HostBuffer> handle =
+        nanovdb::io::readGrid(filename, chooseGrid(names, filename, gridName, loc));
+    if (const nanovdb::FloatGrid* grid = handle.grid<float>()) {
+        if (!nodesInside(*grid, handle.size()))
+            errorAt(loc, describe(filename, "") + " is corrupt: its grid's nodes point outside the grid");
+        std::string problem = nanovdb::GridValidator<float>::check(*grid, /*detailed=*/true);
+        if (!problem.empty())
+            errorAt(loc, describe(filename, grid->gridName()) + " is corrupt (NanoVDB: " + problem + ")");
+    }
+    return handle;
+}
+
 // Smallest and largest active value and whether all are finite: the leaves' voxels, and the tiles through the
 // grid's min/max statistics when it carries them.
 void activeRange(const nanovdb::FloatGrid& grid, float* lo, float* hi, bool* finite) {
@@ -107,17 +183,17 @@ DensityGrid DensityGrid::load(const std::string& filename, const std::string& gr
         if (endsWith(filename, ".vdb")) {
             impl->handle = readOpenVDB(filename, gridName, loc);
         } else if (endsWith(filename, ".nvdb")) {
-            std::vector<std::string> names;
-            for (const auto& m : nanovdb::io::readGridMetaData(filename)) names.push_back(m.gridName);
-            impl->handle = nanovdb::io::readGrid(filename, chooseGrid(names, filename, gridName, loc));
+            impl->handle = readNanoVDB(filename, gridName, loc);
         } else {
             errorAt(loc, "density grid file \"" + filename +
                              "\": expected a .vdb (OpenVDB) or .nvdb (NanoVDB) file");
         }
     } catch (const SceneError&) {
         throw;
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) {  // openvdb::Exception, std::runtime_error of NanoVDB, std::bad_alloc
         errorAt(loc, "cannot read density grid " + describe(filename, gridName) + ": " + e.what());
+    } catch (...) {
+        errorAt(loc, "cannot read density grid " + describe(filename, gridName) + ": an unknown library error");
     }
     impl->grid = impl->handle.grid<float>();
     if (!impl->grid) errorAt(loc, describe(filename, gridName) + " is not a float grid");

@@ -1,13 +1,12 @@
 // DensityGrid (host/grids/density_grid.h): OpenVDB and NanoVDB files written here with known values, read back
 // and sampled; every bad input gives a SceneError that names the file (and the grid) at the caller's location.
 #include <gtest/gtest.h>
-
-#include <openvdb/openvdb.h>
-
 #include <nanovdb/util/IO.h>
 #include <nanovdb/util/OpenToNanoVDB.h>
+#include <openvdb/openvdb.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -178,6 +177,57 @@ TEST(DensityGrid, BadInputsAreSceneErrorsNamingTheFile) {
     writeVdb(nan, {q});
     e = errorOf(nan, "density");
     EXPECT_NE(e.find("NaN or infinite"), std::string::npos) << e;
+}
+
+// NanoVDB trusts the offsets and sizes in its files: DensityGrid::load checks them (the sizes against the
+// file, the node pointers and checksum with NanoVDB's validator) so that a corrupt file is a SceneError.
+TEST(DensityGrid, CorruptNanoVDBFilesAreSceneErrorsNotCrashes) {
+    std::string path = tempPath("good.nvdb");
+    nanovdb::io::writeGrid(path, nanovdb::openToNanoVDB(*rampGrid("density")));
+    std::ifstream in(path, std::ios::binary);
+    const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(good.size(), 16u + 176u);
+    auto withBytes = [&](const std::string& bytes) {
+        std::string p = tempPath("corrupt.nvdb");
+        std::ofstream(p, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+        return p;
+    };
+    // The first grid's MetaData follows the 16-byte header and starts with its uint64 gridSize.
+    std::string huge = good;
+    const uint64_t big = uint64_t(1) << 40;
+    std::memcpy(&huge[16], &big, sizeof(big));
+    std::string p = withBytes(huge);
+    std::string e = errorOf(p, "density");
+    EXPECT_NE(e.find("claims a grid of 1099511627776 bytes"), std::string::npos) << e;
+    EXPECT_NE(e.find(p), std::string::npos) << e;
+    for (size_t n = 0; n < good.size(); n += n < 1400 ? 7 : 9973) {
+        e = errorOf(withBytes(good.substr(0, n)), "density");
+        EXPECT_FALSE(e.empty()) << "truncated at " << n << " loaded";
+    }
+    // A flipped byte in the header, the metadata, the grid, tree and root data and the start of the upper node
+    // (every byte of the first 4096), and every 61st byte after: a SceneError, or (a voxel value, statistics)
+    // a grid that loads and samples. The byte is flipped in place, and back. (Before nodesInside, a flip in
+    // the tree's root offset, byte 898, crashed NanoVDB's own validator.)
+    const std::string file = withBytes(good);
+    std::fstream io(file, std::ios::in | std::ios::out | std::ios::binary);
+    auto put = [&](size_t at, char c) {
+        io.seekp(std::streamoff(at));
+        io.put(c);
+        io.flush();
+    };
+    int errors = 0;
+    for (size_t i = 0; i < good.size(); i += i < 4096 ? 1 : 61) {
+        put(i, char(good[i] ^ 0x5a));
+        try {
+            DensityGrid g = DensityGrid::load(file, "density", kLoc);
+            (void)g.density(world(1, 1, 1));
+            (void)g.density(world(-0.5f, 2.5f, 1.5f));
+        } catch (const SceneError&) {
+            ++errors;
+        }
+        put(i, good[i]);
+    }
+    EXPECT_GT(errors, 0);
 }
 
 // A real file (scenes/volumes/smoke.vdb, from the Cortex project: see scenes/SOURCES.md), read both through
