@@ -137,6 +137,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s%serror: %s\n", loc.c_str(), loc.empty() ? "" : ": ", e.message().c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "lcrender: error: %s\n", e.what());
+    } catch (...) {  // a library's exception of another type: still an error message, not std::terminate
+        std::fprintf(stderr, "lcrender: error: an exception that is not a std::exception\n");
     }
     return 1;
 }
