@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -74,8 +75,8 @@ nanovdb::GridHandle<nanovdb::HostBuffer> readOpenVDB(const std::string& filename
 }
 
 // Whether every node a float grid reaches lies inside its buffer of `size` bytes: NanoVDB follows the stored
-// offsets (tree to its first nodes and root, root tiles and internal nodes to their children, the grid to its
-// blind metadata) without a check, and so does its own validator. Addresses are compared as integers.
+// offsets (tree to its first nodes and root, root tiles and internal nodes to their children) without a check,
+// and so does its own validator. Addresses are compared as integers.
 bool nodesInside(const nanovdb::FloatGrid& grid, uint64_t size) {
     using Root = nanovdb::FloatTree::RootType;
     using Upper = Root::ChildNodeType;
@@ -84,12 +85,7 @@ bool nodesInside(const nanovdb::FloatGrid& grid, uint64_t size) {
     const uintptr_t begin = reinterpret_cast<uintptr_t>(&grid), end = begin + size;
     auto inside = [&](uintptr_t at, uint64_t bytes) { return at >= begin && at <= end && end - at >= bytes; };
     auto offset = [](const void* from, int64_t by) { return reinterpret_cast<uintptr_t>(from) + uint64_t(by); };
-    const auto* g = grid.data();
-    if (!inside(begin, sizeof(*g) + sizeof(nanovdb::FloatTree)) || g->mGridSize > size) return false;
-    if (g->mBlindMetadataCount > 0 &&
-        !inside(offset(g, g->mBlindMetadataOffset),
-                uint64_t(g->mBlindMetadataCount) * sizeof(nanovdb::GridBlindMetaData)))
-        return false;
+    if (!inside(begin, sizeof(nanovdb::GridData) + sizeof(nanovdb::FloatTree))) return false;
     const auto* t = grid.tree().data();
     const uint64_t nodeSize[3] = {sizeof(Leaf), sizeof(Lower), sizeof(Upper)};
     for (int level = 0; level < 3; ++level)
@@ -118,26 +114,89 @@ bool nodesInside(const nanovdb::FloatGrid& grid, uint64_t size) {
     return true;
 }
 
-// NanoVDB file: the chosen grid. The file's own sizes are checked before its buffer is allocated (an uncompressed
-// grid cannot be larger than the file, a compressed one than a quarter of the memory), and a float grid's node
-// offsets (nodesInside), then its checksum and structure (NanoVDB's validator) before anything walks it.
+// Whether the one grid in `handle` (as readGrid returns it) can be looked at: its header's magic, index, count
+// and size agree with the buffer (GridHandle::grid() walks grids by their stored sizes until the index matches),
+// its name ends inside its field, its blind metadata and a long name's blind data lie inside the buffer, and a
+// float grid's nodes do (nodesInside).
+bool gridInside(const nanovdb::GridHandle<nanovdb::HostBuffer>& handle) {
+    const uint64_t size = handle.size();
+    if (!handle.data() || size < sizeof(nanovdb::GridData)) return false;
+    const auto* g = reinterpret_cast<const nanovdb::GridData*>(handle.data());
+    if (g->mMagic != NANOVDB_MAGIC_NUMBER || g->mGridIndex != 0 || g->mGridCount == 0 || g->mGridSize > size ||
+        !std::memchr(g->mGridName, 0, sizeof(g->mGridName)))
+        return false;
+    const uintptr_t begin = reinterpret_cast<uintptr_t>(g), end = begin + size;
+    auto inside = [&](uintptr_t at, uint64_t bytes) { return at >= begin && at <= end && end - at >= bytes; };
+    const uintptr_t metaAt = begin + uint64_t(g->mBlindMetadataOffset);
+    if (g->mBlindMetadataCount > 0 &&
+        !inside(metaAt, uint64_t(g->mBlindMetadataCount) * sizeof(nanovdb::GridBlindMetaData)))
+        return false;
+    for (uint32_t i = 0; i < g->mBlindMetadataCount; ++i) {
+        const auto* m = reinterpret_cast<const nanovdb::GridBlindMetaData*>(metaAt) + i;
+        if (m->mDataClass != nanovdb::GridBlindDataClass::GridName) continue;
+        const uintptr_t nameAt = reinterpret_cast<uintptr_t>(m) + uint64_t(m->mByteOffset);
+        if (m->mElementCount == 0 || !inside(nameAt, m->mElementCount) ||
+            !std::memchr(reinterpret_cast<const void*>(nameAt), 0, size_t(m->mElementCount)))
+            return false;
+    }
+    if (g->mGridType != nanovdb::GridType::Float) return true;  // load() refuses it without walking it
+    return nodesInside(*reinterpret_cast<const nanovdb::FloatGrid*>(g), size);
+}
+
+// NanoVDB's reader trusts a file's segment headers and grid metadata: a grid name without its NUL is read past
+// its buffer (strlen), and sizes are allocated as given. Walks them (seeking past the grids) before it does:
+// each grid's metadata, name and data must lie inside the file, an uncompressed grid's size in memory must be its
+// size on disk, and a compressed one must fit in a quarter of the memory. A segment that does not start with
+// NanoVDB's magic number ends the walk; NanoVDB's reader then reports it.
+void checkNanoVDBLayout(const std::string& filename, const FileLoc& loc) {
+    const uint64_t size = std::filesystem::file_size(filename);
+    const double memoryBytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    std::ifstream in(filename, std::ios::binary);
+    auto corrupt = [&](const std::string& what) {
+        errorAt(loc, describe(filename, "") + " is corrupt: " + what + " (" + std::to_string(size) + " bytes)");
+    };
+    uint64_t pos = 0;
+    while (size - pos >= sizeof(nanovdb::io::Header)) {
+        nanovdb::io::Header header;
+        in.seekg(std::streamoff(pos));
+        in.read(reinterpret_cast<char*>(&header), sizeof(header));
+        pos += sizeof(header);
+        if (!in || header.magic != NANOVDB_MAGIC_NUMBER) return;
+        uint64_t data = 0;  // the segment's grids follow all of its metadata
+        for (uint32_t g = 0; g < header.gridCount; ++g) {
+            nanovdb::io::MetaData m;
+            if (size - pos < sizeof(m)) corrupt("grid " + std::to_string(g) + "'s metadata is cut off");
+            in.read(reinterpret_cast<char*>(&m), sizeof(m));
+            pos += sizeof(m);
+            if (m.nameSize == 0 || m.nameSize > 65536 || m.nameSize > size - pos)
+                corrupt("grid " + std::to_string(g) + " has a name of " + std::to_string(m.nameSize) + " bytes");
+            std::string name(m.nameSize, '\0');
+            in.read(name.data(), std::streamsize(m.nameSize));
+            pos += m.nameSize;
+            if (!in || name.find('\0') == std::string::npos)
+                corrupt("grid " + std::to_string(g) + "'s name does not end");
+            const double limit = m.codec == nanovdb::io::Codec::NONE ? double(m.fileSize) : memoryBytes / 4;
+            if (m.fileSize > size || double(m.gridSize) > limit)
+                corrupt("grid \"" + name.substr(0, name.find('\0')) + "\" claims " + std::to_string(m.gridSize) +
+                        " bytes in memory and " + std::to_string(m.fileSize) + " in the file");
+            data += m.fileSize;
+        }
+        if (data > size - pos) corrupt("its grids' data are cut off");
+        pos += data;
+    }
+}
+
+// NanoVDB file: the chosen grid, after checkNanoVDBLayout; then its header and offsets (gridInside), its
+// checksum and its structure (NanoVDB's validator) are checked before anything walks it.
 nanovdb::GridHandle<nanovdb::HostBuffer> readNanoVDB(const std::string& filename, const std::string& gridName,
                                                      const FileLoc& loc) {
+    checkNanoVDBLayout(filename, loc);
     std::vector<std::string> names;
-    const double fileBytes = double(std::filesystem::file_size(filename));
-    const double memoryBytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
-    for (const auto& m : nanovdb::io::readGridMetaData(filename)) {
-        names.push_back(m.gridName);
-        const double limit = m.codec == nanovdb::io::Codec::NONE ? fileBytes : memoryBytes / 4;
-        if (double(m.gridSize) > limit || double(m.fileSize) > fileBytes)
-            errorAt(loc, describe(filename, m.gridName) + " claims a grid of " + std::to_string(m.gridSize) +
-                             " bytes in a file of " + std::to_string((long long)fileBytes) + " (a corrupt file)");
-    }
+    for (const auto& m : nanovdb::io::readGridMetaData(filename)) names.push_back(m.gridName);
     nanovdb::GridHandle<nanovdb::HostBuffer> handle =
         nanovdb::io::readGrid(filename, chooseGrid(names, filename, gridName, loc));
+    if (!gridInside(handle)) errorAt(loc, describe(filename, "") + " is corrupt: its grid points outside itself");
     if (const nanovdb::FloatGrid* grid = handle.grid<float>()) {
-        if (!nodesInside(*grid, handle.size()))
-            errorAt(loc, describe(filename, "") + " is corrupt: its grid's nodes point outside the grid");
         std::string problem = nanovdb::GridValidator<float>::check(*grid, /*detailed=*/true);
         if (!problem.empty())
             errorAt(loc, describe(filename, grid->gridName()) + " is corrupt (NanoVDB: " + problem + ")");

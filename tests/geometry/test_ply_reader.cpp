@@ -105,7 +105,7 @@ std::string writePly(const std::string& format, const std::vector<Elem>& elems, 
                     put(p.type);
                     continue;
                 }
-                size_t n = k < row.size() ? size_t(row[k]) : 0;
+                size_t n = k < row.size() && row[k] > 0 ? size_t(row[k]) : 0;  // a negative count has no values
                 put(p.countType);
                 for (size_t j = 0; j < n; ++j) put(p.type);
             }

@@ -198,9 +198,10 @@ TEST(DensityGrid, CorruptNanoVDBFilesAreSceneErrorsNotCrashes) {
     std::memcpy(&huge[16], &big, sizeof(big));
     std::string p = withBytes(huge);
     std::string e = errorOf(p, "density");
-    EXPECT_NE(e.find("claims a grid of 1099511627776 bytes"), std::string::npos) << e;
+    EXPECT_NE(e.find("grid \"density\" claims 1099511627776 bytes in memory and"), std::string::npos) << e;
     EXPECT_NE(e.find(p), std::string::npos) << e;
-    for (size_t n = 0; n < good.size(); n += n < 1400 ? 7 : 9973) {
+    // Cut in the header, the metadata, the name (NanoVDB's reader ran past an unterminated name) and the grid.
+    for (size_t n = 0; n < good.size(); n += n < 1400 ? 1 : 9973) {
         e = errorOf(withBytes(good.substr(0, n)), "density");
         EXPECT_FALSE(e.empty()) << "truncated at " << n << " loaded";
     }
