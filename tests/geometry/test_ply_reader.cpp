@@ -499,8 +499,8 @@ TEST_F(PlyFiles, BadHeaders) {
                 "32-bit indices");
 }
 
-// Counts far beyond the file's size fail before anything is allocated (2^31 - 1 vertices of 12 bytes would be
-// 24 GiB; under the sanitizers' allocation limit a reserve() of that size is itself the failure).
+// Counts far beyond the file's size fail before anything is allocated (reserving 2^31 - 1 vertices of 12 bytes
+// would take 24 GiB; under fuzz_ply_reader's 1 GB allocation limit such a reserve() is itself a finding).
 TEST_F(PlyFiles, AbsurdCountsFailFastAgainstTheFileSize) {
     const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
     for (const char* format : kFormats) {
