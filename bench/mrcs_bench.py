@@ -74,13 +74,19 @@ def reference(tools, runner, key, scene, cfg):
 
 
 def scores(tools, exr, ref_rgb):
+    """HDR-FLIP over the whole image; the relative errors over the pixels that do not see an emitter directly
+    (luminance below half the image's largest: the same in every method, and in killeroo-simple 96% of the
+    image's luminance, which would hide every other error)."""
     import numpy as np
     img = tools.read_rgb(exr)
     yt, yr = tools.luminance(img), tools.luminance(ref_rgb)
     hdr, _, _ = tools.flip_means(img, ref_rgb)
+    lit = yr < 0.5 * yr.max()
+    yt, yr = yt[lit], yr[lit]
     return {"rel_rmse": float(np.sqrt(np.mean((yt - yr) ** 2)) / yr.mean()), "flip_hdr": hdr,
             "mean_rel_diff": float((yt.mean() - yr.mean()) / yr.mean()),
-            "within_2pct": float(np.mean(np.abs(yt - yr) <= 0.02 * np.maximum(yr, 1e-3 * yr.mean())))}
+            "within_2pct": float(np.mean(np.abs(yt - yr) <= 0.02 * np.maximum(yr, 1e-3 * yr.mean()))),
+            "emitter_pixels": int((~lit).sum())}
 
 
 def time_to_reach(runs, target, clock="seconds"):
@@ -175,7 +181,9 @@ def report(results, docs):
              f"{results['machine'].get('cores', '?')} cores ({results['machine'].get('cpu', '?')}). "
              f"{cfg['res']}x{cfg['res']}, one sample per pixel, "
              f"{cfg['vpls']:,} VPLs; errors against `vpl` with gatherscope image (the same VPLs and gather "
-             "points). Relative RMSE: of luminance, over the reference's mean. Times: render_seconds.", ""]
+             "points). Relative RMSE (of luminance, over the reference's mean), within 2% and the mean's "
+             "difference leave out the pixels that see an emitter (luminance above half the largest: "
+             "the same in every method). Times: render_seconds.", ""]
     for key, s in results["scenes"].items():
         ref = s["reference"]
         lines += [f"## {SCENES[key]['label']}", "",
