@@ -72,6 +72,9 @@ class MrcsIntegrator final : public ManyLightIntegrator {
     void renderColumns(const ManyLightHost& host, const std::vector<const GatherPoint*>& points,
                        const std::vector<ColumnCluster>& clusters, std::vector<RGB>* values,
                        std::vector<float>* rays) const;
+    void renderColumnsOfRun(const ManyLightHost& host, const std::vector<const GatherPoint*>& points,
+                            const std::vector<ColumnCluster>& clusters, size_t begin, size_t end,
+                            std::vector<RGB>* values, std::vector<float>* rays) const;
     float nearRadius(const std::vector<int32_t>& rows,
                      const std::vector<std::vector<const GatherPoint*>>& byPixel) const;
     void addNearLights(const ManyLightHost& host, const std::vector<const GatherPoint*>& points,
@@ -183,26 +186,32 @@ void MrcsIntegrator::renderColumns(const ManyLightHost& host, const std::vector<
     constexpr size_t kRun = 256;
     tbb::parallel_for(tbb::blocked_range<size_t>(0, points.size(), kRun),
                       [&](const tbb::blocked_range<size_t>& r) {
-                          Counters& c = threadCounters();
-                          SegmentBatch batch;
-                          std::vector<RGB> sums(r.size(), RGB(0.f));
-                          for (const ColumnCluster& cl : clusters) {
-                              const VPL& v = vpls_.lights[cl.representative];
-                              batch.clear();
-                              for (size_t j = r.begin(); j < r.end(); ++j) {
-                                  const ShadingPoint& sp = points[j]->sp;
-                                  if (v.instant != sp.instant) continue;
-                                  RGB u = farUnshadowed(v, sp);
-                                  if (u.isBlack()) continue;
-                                  batch.add(vplShadowSegment(v, sp), u * cl.scale, uint32_t(j - r.begin()));
-                                  (*rays)[j] += 1;
-                              }
-                              batch.trace(host, sums.data(), &c.shadowRays);
-                          }
-                          for (size_t j = r.begin(); j < r.end(); ++j)
-                              (*values)[j] = points[j]->strength * sums[j - r.begin()];
-                          c.shadingPoints += (long long)r.size();
+                          renderColumnsOfRun(host, points, clusters, r.begin(), r.end(), values, rays);
                       });
+}
+
+// renderColumns over the points [begin, end).
+void MrcsIntegrator::renderColumnsOfRun(const ManyLightHost& host, const std::vector<const GatherPoint*>& points,
+                                        const std::vector<ColumnCluster>& clusters, size_t begin, size_t end,
+                                        std::vector<RGB>* values, std::vector<float>* rays) const {
+    Counters& c = threadCounters();
+    SegmentBatch batch;
+    std::vector<RGB> sums(end - begin, RGB(0.f));
+    for (const ColumnCluster& cl : clusters) {
+        const VPL& v = vpls_.lights[cl.representative];
+        batch.clear();
+        for (size_t j = begin; j < end; ++j) {
+            const ShadingPoint& sp = points[j]->sp;
+            if (v.instant != sp.instant) continue;
+            RGB u = farUnshadowed(v, sp);
+            if (u.isBlack()) continue;
+            batch.add(vplShadowSegment(v, sp), u * cl.scale, uint32_t(j - begin));
+            (*rays)[j] += 1;
+        }
+        batch.trace(host, sums.data(), &c.shadowRays);
+    }
+    for (size_t j = begin; j < end; ++j) (*values)[j] = points[j]->strength * sums[j - begin];
+    c.shadingPoints += (long long)(end - begin);
 }
 
 // The radius within which the rows' gather points have `nearlights` lights facing them on average (positioned
