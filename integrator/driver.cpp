@@ -1,13 +1,14 @@
 #include "integrator/driver.h"
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "base/clock.h"
 #include "base/rng.h"
 
 namespace lc {
@@ -16,10 +17,6 @@ namespace {
 
 // Gather points per camera ray: the first non-delta hit and those its delta lobes lead to.
 constexpr int kMaxPointsPerRay = 8;
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 

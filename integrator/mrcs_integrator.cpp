@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "base/clock.h"
 #include "base/rng.h"
 #include "integrator/driver.h"
 #include "integrator/mrcs.h"
@@ -18,10 +19,6 @@
 namespace lc {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 class MrcsIntegrator final : public ManyLightIntegrator {
   public:
